@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.22)
+project(rehabsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# rehabsim: rehabilitation scenario engine for a PAM-driven lower-limb
+# exoskeleton. Layout (each folder is one library, see its CMakeLists.txt):
+#   engine/model  plain descriptions of a scenario (no Simbody, no file format)
+#   engine        plant (Simbody), controllers, reference fitting, simulation, metrics
+#   dsl           scenario language: text -> engine/model descriptions (no Simbody)
+#   io            data files in and out (CSV, .mot/.sto, JSON)
+#   render        frames and plots from recorded runs (no physics)
+#   app           the `rehabsim` command
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(REHABSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(REHABSIM_BENCHMARKS "Build the benchmarks in bench/" ON)
+option(REHABSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(REHABSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Simbody REQUIRED CONFIG)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(TBB REQUIRED CONFIG)
+find_package(PNG REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+# Project-wide include root: #include "engine/...", "dsl/...", "io/..."
+set(REHABSIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(engine)
+add_subdirectory(dsl)
+add_subdirectory(io)
+add_subdirectory(render)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)
+if(REHABSIM_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

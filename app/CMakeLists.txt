@@ -1,0 +1,14 @@
+# The `rehabsim` command. Every app/*.cpp except main.cpp goes into a library
+# so the tests can drive the commands in-process; main.cpp only dispatches.
+file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(rehabsim_app_lib STATIC ${APP_SOURCES})
+target_include_directories(rehabsim_app_lib PUBLIC ${REHABSIM_ROOT})
+target_link_libraries(rehabsim_app_lib PUBLIC rehabsim_engine rehabsim_dsl rehabsim_io CLI11::CLI11 TBB::tbb Threads::Threads)
+if(TARGET rehabsim_render)
+  target_link_libraries(rehabsim_app_lib PUBLIC rehabsim_render)
+endif()
+target_compile_definitions(rehabsim_app_lib PUBLIC REHABSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(rehabsim main.cpp)
+target_link_libraries(rehabsim PRIVATE rehabsim_app_lib)

@@ -1,0 +1,18 @@
+// Placeholder until this command is implemented (see its issue).
+#include <iostream>
+
+#include "app/commands.h"
+
+namespace rehab::app {
+
+void addMergeCommand(CLI::App& root, Action& action) {
+  CLI::App* sub = root.add_subcommand("merge", "(not yet available)");
+  sub->callback([&action] {
+    action = [] {
+      std::cerr << "rehabsim merge: not yet available in this build\n";
+      return kExitFailure;
+    };
+  });
+}
+
+}  // namespace rehab::app

@@ -1,0 +1,18 @@
+// Placeholder until this command is implemented (see its issue).
+#include <iostream>
+
+#include "app/commands.h"
+
+namespace rehab::app {
+
+void addProtocolCommand(CLI::App& root, Action& action) {
+  CLI::App* sub = root.add_subcommand("protocol", "(not yet available)");
+  sub->callback([&action] {
+    action = [] {
+      std::cerr << "rehabsim protocol: not yet available in this build\n";
+      return kExitFailure;
+    };
+  });
+}
+
+}  // namespace rehab::app

@@ -1,0 +1,47 @@
+#pragma once
+#include "engine/model/joint.h"
+
+namespace rehab {
+
+enum class ControllerKind { Bsmc, Smc, Pid };
+// How zeta(k) of the discrete plant y2(k) = zeta(k) + lambda u(k) is
+// estimated (SPEC section 9).
+enum class ZetaEstimator { TimeDelay, Model, None };
+
+// Gains of one joint's controller; which of them apply depends on the kind.
+// Units: the controllers work on the joint angle in rad, so rho [rad/s^2],
+// alpha [1/s] in SMC and [-] in BSMC, beta [-], gamma [-], k_s [1/s], phi in the
+// unit of the sliding variable. Defaults: paper Table 1 (BSMC).
+struct ControllerGains {
+  double c1 = 1.0;       // BSMC step-1 gain (1 = eq. 16, dead-beat)
+  double c2 = 1.0;       // BSMC step-2 gain (1 = eq. 21)
+  double rho = 0.025;    // switching gain
+  double alpha = 0.1;
+  double beta = 1.0;
+  double gamma = 0.5;
+  double k_s = 0.0;      // SMC proportional reaching gain
+  double phi = 0.0;      // boundary layer: sat(s/phi) instead of sign(s); 0 = sign
+  // PID on the angle error [per rad]: u = -(kp e + ki int e + kd e') [Pa].
+  double kp_Pa_per_rad = 0.0;
+  double ki_Pa_per_rad_s = 0.0;
+  double kd_Pa_s_per_rad = 0.0;
+  // Scales lambda_hat: > 1 makes the controller assume a stronger input than
+  // the nominal model, the usual way to tame a time-delay estimator facing a
+  // lagging actuator. 1 = nominal.
+  double input_gain_scale = 1.0;
+};
+
+struct ControllerConfig {
+  ControllerKind kind = ControllerKind::Bsmc;
+  ZetaEstimator zeta = ZetaEstimator::TimeDelay;
+  PerJoint<ControllerGains> gains;
+};
+
+const char* name(ControllerKind kind);
+const char* name(ZetaEstimator estimator);
+
+// Eq. 29's bracket: gamma - gamma^2 beta^2 / 4 - alpha^2 gamma^2 / (4 (1 - Ts^2)) - Ts^2.
+// BSMC gains are valid when it is positive.
+double bsmcStabilityBracket(const ControllerGains& gains, double sample_time_s);
+
+}  // namespace rehab

@@ -1,0 +1,59 @@
+#pragma once
+#include "engine/model/joint.h"
+#include "engine/model/pam_coefficients.h"
+
+namespace rehab {
+
+// SPEC section 5: `bench` is the paper's experiment (the exoskeleton alone,
+// the external load stands in for the leg); `worn` adds the subject's thigh,
+// shank and foot (Winter segments) to the exoskeleton links.
+enum class Setup { Bench, Worn };
+
+// One rigid exoskeleton link; its length follows the subject's segment.
+struct ExoLink {
+  double mass_kg = 0.0;
+  double com_fraction = 0.5;       // COM along the link, fraction of its length from the proximal joint
+  double gyration_fraction = 0.3;  // radius of gyration about the COM, fraction of the length
+};
+
+// Valve (proportional pressure regulator, SPEC section 4):
+//   P' = (clamp(P_cmd(t - t_d), P_min, P_max) - P) / tau
+struct ValveParameters {
+  double time_constant_s = 0.05;  // assumed (SMC ITV2030 response ~0.1 s)
+  double dead_time_s = 0.01;      // assumed
+  double min_pressure_Pa = 0.0;   // assumed
+  double max_pressure_Pa = 600.0e3;  // assumed
+};
+
+// The antagonistic PAM pair of one joint on a pulley (SPEC section 3):
+//   y_a = y0 + R (th - th_n),  y_p = y0 - R (th - th_n),  T = n (F_pull,a - F_pull,p) R
+//   P_a = P0 + dP + P_AP,  P_p = P0 - dP
+// th_n is the pulley's mounting angle, where both muscles have contraction y0.
+// SPEC section 3 is th_n = 0; a non-zero th_n centres the pair's own stiffness
+// on an asymmetric range (the knee's -40..0 deg).
+struct JointActuator {
+  double pulley_radius_m = 0.0;
+  double initial_contraction_m = 0.0;   // y0
+  double neutral_angle_rad = 0.0;       // th_n
+  double nominal_pressure_Pa = 300.0e3; // P0
+  double rest_length_m = 0.30;          // L0: fully deflated length; y in [0, 0.30 L0]
+  int muscles_per_side = 1;             // n muscles in parallel on each side
+  PamCoefficients anterior;
+  PamCoefficients posterior;
+  ValveParameters valve;
+  double passive_damping_Nms_per_rad = 0.0;  // joint friction of the exoskeleton, assumed
+};
+
+struct Exoskeleton {
+  Setup setup = Setup::Bench;
+  ExoLink thigh_link;
+  ExoLink shank_link;
+  PerJoint<JointActuator> actuators;
+};
+
+// The default exoskeleton: sized so that the paper's protocol needs at most
+// 80 % of the available joint torque (SPEC section 3); the values and their
+// reasons are in exoskeleton.cpp.
+Exoskeleton defaultExoskeleton();
+
+}  // namespace rehab

@@ -1,0 +1,26 @@
+#pragma once
+#include <string>
+
+#include "engine/model/joint.h"
+
+namespace rehab {
+
+// SPEC section 10, per joint, over the evaluation window.
+struct JointMetrics {
+  double rmse_deg = 0.0;             // sqrt(mean e^2)
+  double ise_deg2_s = 0.0;           // sum e^2 Ts
+  double iae_deg_s = 0.0;            // sum |e| Ts
+  double max_abs_error_deg = 0.0;
+  double settling_time_s = -1.0;     // first time |e| stays under the band; -1: never
+  double chattering_kPa_per_s = 0.0; // sum |u(k) - u(k-1)| / duration
+  double worst_torque_fraction = 0.0;  // largest |T_required| / T_available along the run
+};
+
+struct RunMetrics {
+  double window_start_s = 0.0;
+  double window_end_s = 0.0;
+  double settling_band_deg = 1.0;
+  PerJoint<JointMetrics> joint;
+};
+
+}  // namespace rehab

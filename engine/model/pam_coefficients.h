@@ -1,0 +1,52 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rehab {
+
+// Reynolds three-element PAM model coefficients (SPEC section 2), in SI:
+//   K(P) = K0 + K1 P        [N/m]
+//   B(P) = B0i + B1i P      [N s/m] while contracting (y' > 0)
+//   B(P) = B0d + B1d P      [N s/m] while extending (y' <= 0)
+//   F(P) = F0 + F1 P        [N]
+// with P in Pa.
+struct PamCoefficients {
+  double K0_N_per_m = 0.0;
+  double K1_N_per_m_Pa = 0.0;
+  double B0i_Ns_per_m = 0.0;
+  double B1i_Ns_per_m_Pa = 0.0;
+  double B0d_Ns_per_m = 0.0;
+  double B1d_Ns_per_m_Pa = 0.0;
+  double F0_N = 0.0;
+  double F1_N_per_Pa = 0.0;
+};
+
+// The same coefficients in the units they are published in
+// (P in kPa, y in mm, y' in mm/s, force in N).
+struct PublishedPamCoefficients {
+  double K0_N_per_mm;
+  double K1_N_per_mm_kPa;
+  double B0i_Ns_per_mm;
+  double B1i_Ns_per_mm_kPa;
+  double B0d_Ns_per_mm;
+  double B1d_Ns_per_mm_kPa;
+  double F0_N;
+  double F1_N_per_kPa;
+};
+
+// mm / kPa -> SI, the only place this conversion happens.
+PamCoefficients toSi(const PublishedPamCoefficients& published);
+
+// Named coefficient sets of Lilly & Quesada 2004, Table I: "ideal" (the
+// default, Reynolds et al. 2003) and the perturbed sets S1, E1, S2, E2, S3, E3.
+std::optional<PamCoefficients> pamCoefficientSet(const std::string& name);
+std::vector<std::string> pamCoefficientSetNames();
+
+// Validity range of the published fit: 207..621 kPa (SPEC section 2).
+constexpr double kPamFitMinPressure_Pa = 207.0e3;
+constexpr double kPamFitMaxPressure_Pa = 621.0e3;
+// Maximum contraction of a McKibben muscle as a fraction of its length.
+constexpr double kPamMaxContractionFraction = 0.30;
+
+}  // namespace rehab

@@ -1,0 +1,21 @@
+#pragma once
+#include "engine/model/joint.h"
+
+namespace rehab {
+
+enum class ReferenceSource { Fitted, Analytic };
+enum class FeasibilityMode { Strict, Relax };
+
+// Settings of the reference stage (SPEC section 8; the Ipopt fit).
+struct ReferenceSettings {
+  ReferenceSource source = ReferenceSource::Fitted;
+  int harmonics = 8;
+  int collocation_points = 200;
+  double smoothness_weight = 1.0e-6;
+  PerJoint<double> max_velocity_rad_s{6.0, 8.0};        // assumed safety limits
+  PerJoint<double> max_acceleration_rad_s2{60.0, 80.0}; // assumed
+  double torque_fraction_limit = 0.8;  // SPEC section 3: at most 80 % of available torque
+  FeasibilityMode feasibility = FeasibilityMode::Strict;
+};
+
+}  // namespace rehab

@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+
+#include "engine/model/controller_config.h"
+#include "engine/model/exoskeleton.h"
+#include "engine/model/gait.h"
+#include "engine/model/load.h"
+#include "engine/model/output_settings.h"
+#include "engine/model/reference_settings.h"
+#include "engine/model/sensor.h"
+#include "engine/model/simulation_settings.h"
+#include "engine/model/subject.h"
+
+namespace rehab {
+
+// Everything one run needs, fixed before it starts. Produced by the DSL (or by
+// code); read-only to the engine.
+struct Scenario {
+  std::string name = "default";
+  std::string source_text;  // the scenario text it came from, for reports
+  Subject subject;
+  Exoskeleton exoskeleton = defaultExoskeleton();
+  GaitSpec gait;
+  LoadProfile load;
+  ControllerConfig controller;
+  SensorSettings sensor;
+  SimulationSettings simulation;
+  ReferenceSettings reference;
+  OutputSettings output;
+
+  // Duration of the run: the explicit duration, else cycles / frequency.
+  double duration_s() const {
+    return simulation.duration_s > 0.0 ? simulation.duration_s : gait.cycles / gait.frequency_Hz;
+  }
+};
+
+}  // namespace rehab

@@ -1,0 +1,19 @@
+#pragma once
+
+namespace rehab {
+
+// Integrators offered for the continuous plant between control samples.
+enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, Verlet };
+
+struct SimulationSettings {
+  double sample_time_s = 0.005;  // Ts: paper section 4 (MyRIO, 5 ms)
+  double duration_s = 0.0;       // 0: gait cycles / frequency
+  double accuracy = 1.0e-5;      // integrator relative accuracy; see bench/RESULTS.md
+  IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
+  // Evaluation window for the metrics; [0, 0] means the whole run.
+  double metrics_start_s = 0.0;
+  double metrics_end_s = 0.0;
+  double divergence_limit_rad = 3.0;  // a joint beyond +-this is a diverged run
+};
+
+}  // namespace rehab
