@@ -1,0 +1,210 @@
+#include "io/run_files.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/model/units.h"
+
+namespace rehab::io {
+
+namespace {
+
+using units::kMToMm;
+using units::kPaToKpa;
+using units::kRadToDeg;
+
+// Column layout of timeseries.csv: the per-joint columns, each with its unit
+// suffix and how it maps to the record (value in file = SI value * scale).
+struct JointColumn {
+  const char* name;
+  double scale;
+  double JointSampleRecord::*field;
+};
+
+const std::vector<JointColumn>& jointColumns() {
+  static const std::vector<JointColumn> columns = {
+      {"reference_deg", kRadToDeg, &JointSampleRecord::reference_rad},
+      {"angle_deg", kRadToDeg, &JointSampleRecord::angle_rad},
+      {"measured_angle_deg", kRadToDeg, &JointSampleRecord::measured_angle_rad},
+      {"velocity_estimate_deg_s", kRadToDeg, &JointSampleRecord::velocity_estimate_rad_s},
+      {"command_kPa", kPaToKpa, &JointSampleRecord::command_Pa},
+      {"anterior_pressure_kPa", kPaToKpa, &JointSampleRecord::anterior_pressure_Pa},
+      {"posterior_pressure_kPa", kPaToKpa, &JointSampleRecord::posterior_pressure_Pa},
+      {"muscle_torque_Nm", 1.0, &JointSampleRecord::muscle_torque_Nm},
+      {"anterior_contraction_mm", kMToMm, &JointSampleRecord::anterior_contraction_m},
+      {"posterior_contraction_mm", kMToMm, &JointSampleRecord::posterior_contraction_m},
+  };
+  return columns;
+}
+
+void appendNumber(std::string& out, double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.10g", value);
+  out += buffer;
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::string timeseriesCsv(const RunRecord& record) {
+  std::string out = "time_s,load_N";
+  for (Joint j : kJoints) {
+    for (const JointColumn& c : jointColumns()) out += std::string(",") + name(j) + "_" + c.name;
+    out += std::string(",") + name(j) + "_error_deg";
+  }
+  out += "\n";
+  for (const RunSample& s : record.samples) {
+    appendNumber(out, s.time_s);
+    out += ",";
+    appendNumber(out, s.load_N);
+    for (Joint j : kJoints) {
+      const JointSampleRecord& r = s.joint[j];
+      for (const JointColumn& c : jointColumns()) {
+        out += ",";
+        appendNumber(out, r.*(c.field) * c.scale);
+      }
+      out += ",";
+      appendNumber(out, (r.angle_rad - r.reference_rad) * kRadToDeg);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string runJson(const RunRecord& r) {
+  nlohmann::ordered_json j;
+  j["scenario"] = r.scenario_name;
+  j["sample_time_s"] = r.sample_time_s;
+  j["thigh_length_m"] = r.thigh_length_m;
+  j["shank_length_m"] = r.shank_length_m;
+  j["foot_length_m"] = r.foot_length_m;
+  j["ankle_height_m"] = r.ankle_height_m;
+  j["load_distance_from_knee_m"] = r.load_distance_from_knee_m;
+  j["max_pressure_kPa"] = r.max_pressure_Pa * kPaToKpa;
+  for (Joint jt : kJoints) {
+    j["pulley_radius_m"][name(jt)] = r.pulley_radius_m[jt];
+    j["muscle_rest_length_m"][name(jt)] = r.muscle_rest_length_m[jt];
+  }
+  return j.dump(2) + "\n";
+}
+
+std::string metricsJson(const RunMetrics& m, const std::string& scenario_name) {
+  nlohmann::ordered_json j;
+  j["scenario"] = scenario_name;
+  j["window_start_s"] = m.window_start_s;
+  j["window_end_s"] = m.window_end_s;
+  j["settling_band_deg"] = m.settling_band_deg;
+  for (Joint jt : kJoints) {
+    const JointMetrics& x = m.joint[jt];
+    nlohmann::ordered_json o;
+    o["rmse_deg"] = x.rmse_deg;
+    o["ise_deg2_s"] = x.ise_deg2_s;
+    o["iae_deg_s"] = x.iae_deg_s;
+    o["max_abs_error_deg"] = x.max_abs_error_deg;
+    o["settling_time_s"] = x.settling_time_s;
+    o["chattering_kPa_per_s"] = x.chattering_kPa_per_s;
+    o["worst_torque_fraction"] = x.worst_torque_fraction;
+    j["joints"][name(jt)] = o;
+  }
+  return j.dump(2) + "\n";
+}
+
+RunRecord readRunFolder(const std::filesystem::path& directory) {
+  RunRecord record;
+  const auto run_path = directory / "run.json";
+  try {
+    const auto j = nlohmann::json::parse(readFile(run_path));
+    record.scenario_name = j.at("scenario").get<std::string>();
+    record.sample_time_s = j.at("sample_time_s").get<double>();
+    record.thigh_length_m = j.at("thigh_length_m").get<double>();
+    record.shank_length_m = j.at("shank_length_m").get<double>();
+    record.foot_length_m = j.at("foot_length_m").get<double>();
+    record.ankle_height_m = j.at("ankle_height_m").get<double>();
+    record.load_distance_from_knee_m = j.at("load_distance_from_knee_m").get<double>();
+    record.max_pressure_Pa = j.at("max_pressure_kPa").get<double>() / kPaToKpa;
+    for (Joint jt : kJoints) {
+      record.pulley_radius_m[jt] = j.at("pulley_radius_m").at(name(jt)).get<double>();
+      record.muscle_rest_length_m[jt] = j.at("muscle_rest_length_m").at(name(jt)).get<double>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(run_path.string() + ": " + e.what());
+  }
+
+  const auto csv_path = directory / "timeseries.csv";
+  std::istringstream csv(readFile(csv_path));
+  std::string line;
+  if (!std::getline(csv, line)) throw std::runtime_error(csv_path.string() + ":1: empty file");
+  const std::size_t per_joint = jointColumns().size() + 1;  // + error column
+  const std::size_t expected_columns = 2 + 2 * per_joint;
+  int line_number = 1;
+  while (std::getline(csv, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    std::vector<double> values;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) {
+      try {
+        std::size_t used = 0;
+        values.push_back(std::stod(field, &used));
+        if (used != field.size()) throw std::invalid_argument(field);
+      } catch (const std::exception&) {
+        throw std::runtime_error(csv_path.string() + ":" + std::to_string(line_number) + ": not a number: '" +
+                                 field + "'");
+      }
+    }
+    if (values.size() != expected_columns) {
+      throw std::runtime_error(csv_path.string() + ":" + std::to_string(line_number) + ": expected " +
+                               std::to_string(expected_columns) + " columns, found " +
+                               std::to_string(values.size()));
+    }
+    RunSample s;
+    s.time_s = values[0];
+    s.load_N = values[1];
+    std::size_t at = 2;
+    for (Joint jt : kJoints) {
+      for (const JointColumn& c : jointColumns()) s.joint[jt].*(c.field) = values[at++] / c.scale;
+      ++at;  // the derived error column
+    }
+    record.samples.push_back(s);
+  }
+  return record;
+}
+
+RunMetrics readMetricsJson(const std::filesystem::path& file) {
+  RunMetrics m;
+  try {
+    const auto j = nlohmann::json::parse(readFile(file));
+    m.window_start_s = j.at("window_start_s").get<double>();
+    m.window_end_s = j.at("window_end_s").get<double>();
+    m.settling_band_deg = j.at("settling_band_deg").get<double>();
+    for (Joint jt : kJoints) {
+      const auto& o = j.at("joints").at(name(jt));
+      JointMetrics& x = m.joint[jt];
+      x.rmse_deg = o.at("rmse_deg").get<double>();
+      x.ise_deg2_s = o.at("ise_deg2_s").get<double>();
+      x.iae_deg_s = o.at("iae_deg_s").get<double>();
+      x.max_abs_error_deg = o.at("max_abs_error_deg").get<double>();
+      x.settling_time_s = o.at("settling_time_s").get<double>();
+      x.chattering_kPa_per_s = o.at("chattering_kPa_per_s").get<double>();
+      x.worst_torque_fraction = o.at("worst_torque_fraction").get<double>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+  return m;
+}
+
+}  // namespace rehab::io

@@ -1,0 +1,26 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "engine/model/metrics.h"
+#include "engine/model/run_record.h"
+
+namespace rehab::io {
+
+// The files of one run folder:
+//   timeseries.csv  one row per control sample; the header names every column
+//                   with its unit, e.g. "hip_angle_deg"
+//   run.json        what is needed to redraw the run (geometry, Ts, name)
+//   metrics.json    SPEC section 10 metrics per joint
+// Angles are written in degrees and pressures in kPa; readers convert back to SI.
+std::string timeseriesCsv(const RunRecord& record);
+std::string runJson(const RunRecord& record);
+std::string metricsJson(const RunMetrics& metrics, const std::string& scenario_name);
+
+// Reads a run folder written by the functions above back into a RunRecord
+// (samples from timeseries.csv, geometry from run.json). Throws
+// std::runtime_error naming the file and line of any problem.
+RunRecord readRunFolder(const std::filesystem::path& directory);
+RunMetrics readMetricsJson(const std::filesystem::path& file);
+
+}  // namespace rehab::io
