@@ -36,6 +36,8 @@ const std::vector<JointColumn>& jointColumns() {
       {"anterior_pressure_kPa", kPaToKpa, &JointSampleRecord::anterior_pressure_Pa},
       {"posterior_pressure_kPa", kPaToKpa, &JointSampleRecord::posterior_pressure_Pa},
       {"muscle_torque_Nm", 1.0, &JointSampleRecord::muscle_torque_Nm},
+      {"torque_max_Nm", 1.0, &JointSampleRecord::torque_max_Nm},
+      {"torque_min_Nm", 1.0, &JointSampleRecord::torque_min_Nm},
       {"anterior_contraction_mm", kMToMm, &JointSampleRecord::anterior_contraction_m},
       {"posterior_contraction_mm", kMToMm, &JointSampleRecord::posterior_contraction_m},
   };

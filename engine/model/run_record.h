@@ -16,6 +16,8 @@ struct JointSampleRecord {
   double anterior_pressure_Pa = 0.0;
   double posterior_pressure_Pa = 0.0;
   double muscle_torque_Nm = 0.0;     // net torque of the PAM pair
+  double torque_max_Nm = 0.0;        // what the pair could deliver now (pressure limits)
+  double torque_min_Nm = 0.0;
   double anterior_contraction_m = 0.0;
   double posterior_contraction_m = 0.0;
 };

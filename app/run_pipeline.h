@@ -1,0 +1,31 @@
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "engine/model/metrics.h"
+#include "engine/model/scenario.h"
+
+namespace rehab::app {
+
+struct PipelineOptions {
+  bool quiet = false;                          // no progress / tables on stdout
+  std::function<void(double fraction)> progress;  // simulated fraction 0..1
+};
+
+struct PipelineResult {
+  bool ok = false;
+  std::string error;          // why it failed (diverged at ..., infeasible ..., missing file ...)
+  RunMetrics metrics;
+  std::filesystem::path folder;
+};
+
+// One scenario end to end: load its gait profile, build the reference (fit or
+// analytic), simulate, and write the output folder (timeseries.csv,
+// metrics.json, run.json, reference.csv, scenario.rehab, and plots, report,
+// frames, motion files when the scenario asks). All files appear together or
+// not at all. Never throws for a failing scenario: the result says why.
+PipelineResult runPipeline(const Scenario& scenario, const std::filesystem::path& output_folder,
+                           const PipelineOptions& options);
+
+}  // namespace rehab::app

@@ -1,0 +1,42 @@
+#pragma once
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "engine/model/metrics.h"
+#include "engine/model/run_record.h"
+#include "engine/model/scenario.h"
+#include "engine/reference/reference.h"
+
+namespace rehab {
+
+// A run that left the physically meaningful region (NaN, a joint beyond the
+// divergence limit, a pressure outside the valve range): says when and what.
+class SimulationDiverged : public std::runtime_error {
+ public:
+  SimulationDiverged(double time_s, const std::string& quantity, double value);
+  double time_s() const { return time_s_; }
+  const std::string& quantity() const { return quantity_; }
+
+ private:
+  double time_s_;
+  std::string quantity_;
+};
+
+struct SimulationResult {
+  RunRecord record;
+  RunMetrics metrics;
+  double setup_anterior_offset_Pa_hip = 0.0;  // P_AP solved at set-up, per joint
+  double setup_anterior_offset_Pa_knee = 0.0;
+};
+
+// Progress: fraction of the simulated duration done, 0..1.
+using ProgressCallback = std::function<void(double fraction)>;
+
+// Runs the scenario's closed loop through `reference` on the Simbody plant and
+// returns the recorded time series and the SPEC section 10 metrics. Throws
+// SimulationDiverged when the run diverges.
+SimulationResult simulate(const Scenario& scenario, const Reference& reference,
+                          const ProgressCallback& progress = {});
+
+}  // namespace rehab
