@@ -1,16 +1,47 @@
-// Placeholder until this command is implemented (see its issue).
+// `rehabsim run [SCENARIO]`: one scenario end to end, prints the metrics table.
+#include <cstdio>
 #include <iostream>
+#include <memory>
+#include <unistd.h>
 
 #include "app/commands.h"
+#include "app/metrics_table.h"
+#include "app/progress_line.h"
+#include "app/run_pipeline.h"
+#include "app/scenario_options.h"
 
 namespace rehab::app {
 
 void addRunCommand(CLI::App& root, Action& action) {
-  CLI::App* sub = root.add_subcommand("run", "(not yet available)");
-  sub->callback([&action] {
-    action = [] {
-      std::cerr << "rehabsim run: not yet available in this build\n";
-      return kExitFailure;
+  auto options = std::make_shared<ScenarioOptions>();
+  auto output = std::make_shared<std::string>("out/run");
+  auto quiet = std::make_shared<bool>(false);
+  CLI::App* sub = root.add_subcommand(
+      "run", "Run one scenario (default: the built-in 0.2 Hz, no load, BSMC, 3 cycles) and print its metrics");
+  addScenarioOptions(*sub, *options);
+  sub->add_option("-o,--output", *output, "Output folder (timeseries.csv, metrics.json, ...)", true);
+  sub->add_flag("-q,--quiet", *quiet, "Print only the metrics table");
+
+  sub->callback([&action, options, output, quiet] {
+    action = [options, output, quiet]() -> int {
+      ScenarioLoad load = loadScenario(*options);
+      if (!load.ok) {
+        std::cerr << load.error;
+        return kExitFailure;
+      }
+      const Scenario& scenario = load.scenario;
+      PipelineOptions pipeline;
+      ProgressLine progress(std::cerr, scenario.name, !*quiet && isatty(STDERR_FILENO));
+      pipeline.progress = [&progress](double fraction) { progress.update(fraction); };
+      const PipelineResult result = runPipeline(scenario, *output, pipeline);
+      progress.finish();
+      if (!result.ok) {
+        std::cerr << "rehabsim run: " << scenario.name << ": " << result.error << "\n";
+        return kExitFailure;
+      }
+      if (!*quiet) std::cout << "scenario: " << scenario.name << "  (output: " << *output << ")\n";
+      std::cout << metricsTable(result.metrics);
+      return kExitOk;
     };
   });
 }

@@ -8,8 +8,13 @@ enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, V
 struct SimulationSettings {
   double sample_time_s = 0.005;  // Ts: paper section 4 (MyRIO, 5 ms)
   double duration_s = 0.0;       // 0: gait cycles / frequency
-  double accuracy = 1.0e-5;      // integrator relative accuracy; see bench/RESULTS.md
+  // Integration between samples: with fixed_steps_per_sample > 0 the
+  // integrator takes that many equal steps per sample (cost independent of the
+  // motion); with 0 it controls its error to `accuracy`. The default and its
+  // measured accuracy: engine/sim/README.md and bench/RESULTS.md.
   IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
+  int fixed_steps_per_sample = 1;
+  double accuracy = 1.0e-5;      // relative accuracy when error-controlled
   // Evaluation window for the metrics; [0, 0] means the whole run.
   double metrics_start_s = 0.0;
   double metrics_end_s = 0.0;

@@ -1,0 +1,42 @@
+#include "app/run_pipeline.h"
+
+#include <iostream>
+#include <memory>
+
+#include "app/reference_stage.h"
+#include "engine/sim/simulation.h"
+#include "io/run_files.h"
+#include "io/staged_output.h"
+
+namespace rehab::app {
+
+PipelineResult runPipeline(const Scenario& scenario, const std::filesystem::path& folder,
+                           const PipelineOptions& options) {
+  PipelineResult result;
+  result.folder = folder;
+  try {
+    const ReferenceStage reference = buildReference(scenario);
+    if (!reference.ok) {
+      result.error = reference.error;
+      return result;
+    }
+    const SimulationResult run = simulate(scenario, *reference.reference, options.progress);
+
+    io::StagedOutput out(folder);
+    const OutputSettings& wanted = scenario.output;
+    if (wanted.timeseries) out.writeText("timeseries.csv", io::timeseriesCsv(run.record));
+    if (wanted.metrics) out.writeText("metrics.json", io::metricsJson(run.metrics, scenario.name));
+    out.writeText("run.json", io::runJson(run.record));
+    if (!scenario.source_text.empty()) out.writeText("scenario.rehab", scenario.source_text);
+    writeReferenceFiles(scenario, reference, out);
+    out.commit();
+
+    result.metrics = run.metrics;
+    result.ok = true;
+  } catch (const std::exception& e) {
+    result.error = e.what();
+  }
+  return result;
+}
+
+}  // namespace rehab::app

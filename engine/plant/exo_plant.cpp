@@ -1,0 +1,56 @@
+#include "engine/plant/exo_plant.h"
+
+#include "engine/plant/shank_load_force.h"
+
+namespace rehab {
+
+using namespace SimTK;
+
+namespace {
+
+Body::Rigid rigidBody(const BodyInertia& b) {
+  const Vec3 com(b.com_x_m, b.com_y_m, 0);
+  // Planar motion only needs Izz; Ixx and Iyy are given the same value so the
+  // inertia is physically valid.
+  const double I = b.inertia_about_com_kg_m2;
+  const Inertia about_com(I, I, I);
+  return Body::Rigid(MassProperties(b.mass_kg, com, about_com.shiftFromMassCenter(com, b.mass_kg)));
+}
+
+}  // namespace
+
+ExoPlant::ExoPlant(const Scenario& scenario, const Vec4& initial_pressures_Pa)
+    : leg_(legParameters(scenario)), matter_(system_), forces_(system_) {
+  system_.setUseUniformBackground(true);
+  Force::Gravity(forces_, matter_, -YAxis, leg_.gravity_m_s2);
+
+  // Pin joints rotate about the common Z axis of their frames: positive angle
+  // is counter-clockwise seen from +Z, i.e. hip flexion moves the thigh to +X.
+  hip_ = MobilizedBody::Pin(matter_.Ground(), Transform(), rigidBody(leg_.thigh), Transform());
+  knee_ = MobilizedBody::Pin(hip_, Transform(Vec3(0, -leg_.thigh_length_m, 0)), rigidBody(leg_.shank), Transform());
+
+  for (Joint j : kJoints) {
+    const double c = leg_.damping_Nms_per_rad[j];
+    if (c > 0.0) Force::MobilityLinearDamper(forces_, mobilizer(j), MobilizerUIndex(0), c);
+  }
+
+  PerJoint<MobilizedBodyIndex> joints{hip_.getMobilizedBodyIndex(), knee_.getMobilizedBodyIndex()};
+  auto* muscles = new PamPairForceImpl(forces_, joints, scenario.exoskeleton.actuators, initial_pressures_Pa);
+  Force::Custom(forces_, muscles);  // the subsystem takes ownership
+  muscles_ = muscles;
+
+  if (scenario.load.kind != LoadKind::None) {
+    Force::Custom(forces_, new ShankLoadForceImpl(knee_, leg_.load_distance_from_knee_m, scenario.load));
+  }
+  system_.realizeTopology();
+}
+
+State ExoPlant::initialState(double hip_rad, double knee_rad) const {
+  State state = system_.getDefaultState();
+  hip_.setOneQ(state, 0, hip_rad);
+  knee_.setOneQ(state, 0, knee_rad);
+  system_.realize(state, Stage::Acceleration);
+  return state;
+}
+
+}  // namespace rehab

@@ -1,0 +1,94 @@
+#include "engine/plant/pam_pair_force.h"
+
+#include <algorithm>
+
+#include "engine/pam/antagonistic_pair.h"
+
+namespace rehab {
+
+using namespace SimTK;
+
+namespace {
+constexpr int kAnterior = 0;
+constexpr int kPosterior = 1;
+int pressureSlot(Joint joint, int side) { return 2 * index(joint) + side; }
+}  // namespace
+
+PamPairForceImpl::PamPairForceImpl(const GeneralForceSubsystem& forces, PerJoint<MobilizedBodyIndex> joints,
+                                   PerJoint<JointActuator> actuators, Vec4 initial_pressures_Pa)
+    : forces_(forces), joints_(joints), actuators_(actuators), initial_pressures_Pa_(initial_pressures_Pa) {}
+
+void PamPairForceImpl::realizeTopology(State& state) const {
+  Vector initial(4);
+  for (int i = 0; i < 4; ++i) initial[i] = initial_pressures_Pa_[i];
+  pressure_index_ = state.allocateZ(forces_.getMySubsystemIndex(), initial);
+  setpoint_index_ = state.allocateDiscreteVariable(forces_.getMySubsystemIndex(), Stage::Dynamics,
+                                                   new Value<Vec4>(initial_pressures_Pa_));
+}
+
+const Vector& PamPairForceImpl::pressures_Pa(const State& state) const {
+  return state.getZ(forces_.getMySubsystemIndex());
+}
+
+Vector& PamPairForceImpl::updPressures_Pa(State& state) const { return state.updZ(forces_.getMySubsystemIndex()); }
+
+const Vec4& PamPairForceImpl::valveSetpoints_Pa(const State& state) const {
+  return Value<Vec4>::downcast(state.getDiscreteVariable(forces_.getMySubsystemIndex(), setpoint_index_));
+}
+
+void PamPairForceImpl::setValveSetpoints_Pa(State& state, const Vec4& setpoints_Pa) const {
+  Value<Vec4>::updDowncast(state.updDiscreteVariable(forces_.getMySubsystemIndex(), setpoint_index_)) =
+      setpoints_Pa;
+}
+
+double PamPairForceImpl::angle(const State& state, Joint joint) const {
+  return forces_.getMultibodySystem().getMatterSubsystem().getMobilizedBody(joints_[joint]).getOneQ(state, 0);
+}
+
+double PamPairForceImpl::rate(const State& state, Joint joint) const {
+  return forces_.getMultibodySystem().getMatterSubsystem().getMobilizedBody(joints_[joint]).getOneU(state, 0);
+}
+
+double PamPairForceImpl::jointTorque_Nm(const State& state, Joint joint) const {
+  const Vector& P = pressures_Pa(state);
+  const int zi = pressure_index_;
+  return pairTorque(actuators_[joint], angle(state, joint), rate(state, joint),
+                    P[zi + pressureSlot(joint, kAnterior)], P[zi + pressureSlot(joint, kPosterior)])
+      .torque_Nm;
+}
+
+void PamPairForceImpl::calcForce(const State& state, Vector_<SpatialVec>&, Vector_<Vec3>&,
+                                 Vector& mobility_forces) const {
+  const SimbodyMatterSubsystem& matter = forces_.getMultibodySystem().getMatterSubsystem();
+  for (Joint j : kJoints) {
+    matter.getMobilizedBody(joints_[j]).applyOneMobilityForce(state, 0, jointTorque_Nm(state, j), mobility_forces);
+  }
+}
+
+Real PamPairForceImpl::calcPotentialEnergy(const State& state) const {
+  const Vector& P = pressures_Pa(state);
+  const int zi = pressure_index_;
+  Real energy = 0;
+  for (Joint j : kJoints) {
+    energy += pairPotentialEnergy_J(actuators_[j], angle(state, j), P[zi + pressureSlot(j, kAnterior)],
+                                    P[zi + pressureSlot(j, kPosterior)]);
+  }
+  return energy;
+}
+
+void PamPairForceImpl::realizeAcceleration(const State& state) const {
+  const Vector& P = pressures_Pa(state);
+  Vector& Pdot = state.updZDot(forces_.getMySubsystemIndex());
+  const Vec4& setpoint = valveSetpoints_Pa(state);
+  const int zi = pressure_index_;
+  for (Joint j : kJoints) {
+    const ValveParameters& valve = actuators_[j].valve;
+    for (int side : {kAnterior, kPosterior}) {
+      const int slot = pressureSlot(j, side);
+      const double target = std::clamp(setpoint[slot], valve.min_pressure_Pa, valve.max_pressure_Pa);
+      Pdot[zi + slot] = (target - P[zi + slot]) / valve.time_constant_s;
+    }
+  }
+}
+
+}  // namespace rehab

@@ -1,0 +1,252 @@
+#include "engine/sim/simulation.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "engine/control/joint_controller.h"
+#include "engine/metrics/metrics.h"
+#include "engine/model/units.h"
+#include "engine/pam/antagonistic_pair.h"
+#include "engine/plant/dead_time_buffer.h"
+#include "engine/plant/exo_plant.h"
+#include "engine/plant/start_equilibrium.h"
+#include "engine/plant/two_link_dynamics.h"
+#include "engine/sim/angle_sensor.h"
+#include "engine/sim/integrator_factory.h"
+#include "engine/sim/torque_margin.h"
+
+namespace rehab {
+
+using namespace SimTK;
+
+namespace {
+
+std::string describe(const std::string& quantity, double value) {
+  std::ostringstream text;
+  text << quantity << " = " << value;
+  return text.str();
+}
+
+// Range of u = dP that keeps P_a = P0 + u + P_AP and P_p = P0 - u within the
+// valve limits.
+struct CommandLimits {
+  double min_Pa;
+  double max_Pa;
+};
+CommandLimits commandLimits(const JointActuator& a, double anterior_offset_Pa) {
+  const double P0 = a.nominal_pressure_Pa;
+  const double Pmin = a.valve.min_pressure_Pa;
+  const double Pmax = a.valve.max_pressure_Pa;
+  return {std::max(Pmin - P0 - anterior_offset_Pa, P0 - Pmax), std::min(Pmax - P0 - anterior_offset_Pa, P0 - Pmin)};
+}
+
+// The sampled closed loop, one object per run: plant, integrator, and per
+// joint the sensor, controller and valve dead time.
+class ClosedLoop {
+ public:
+  ClosedLoop(const Scenario& scenario, const Reference& reference)
+      : scenario_(scenario),
+        reference_(reference),
+        Ts_(scenario.simulation.sample_time_s),
+        start_{reference.at(Joint::Hip, 0.0).angle_rad, reference.at(Joint::Knee, 0.0).angle_rad},
+        leg_(legParameters(scenario)),
+        equilibrium_(solveStartEquilibrium(scenario, leg_, start_.hip, start_.knee)),
+        plant_(scenario, restPressures()) {
+    for (Joint j : kJoints) {
+      const JointActuator& a = actuator(j);
+      controllers_[j] = makeJointController(scenario.controller.kind, scenario.controller.zeta,
+                                            scenario.controller.gains[j]);
+      sensors_[j] = std::make_unique<AngleSensor>(scenario.sensor, Ts_, scenario.sensor.noise_seed + index(j));
+      const auto delay = static_cast<std::size_t>(std::lround(a.valve.dead_time_s / Ts_));
+      dead_time_[j] = std::make_unique<DeadTimeBuffer>(delay, 0.0);
+      limits_[j] = commandLimits(a, equilibrium_.anterior_offset_Pa[j]);
+    }
+    integrator_ = makeIntegrator(plant_.system(), scenario.simulation);
+    integrator_->initialize(plant_.initialState(start_.hip, start_.knee));
+  }
+
+  SimulationResult run(const ProgressCallback& progress) {
+    const double duration = scenario_.duration_s();
+    const long samples = std::lround(duration / Ts_);
+    SimulationResult result;
+    result.record = emptyRecord();
+    result.record.samples.reserve(static_cast<std::size_t>(samples) + 1);
+    result.setup_anterior_offset_Pa_hip = equilibrium_.anterior_offset_Pa.hip;
+    result.setup_anterior_offset_Pa_knee = equilibrium_.anterior_offset_Pa.knee;
+    const long progress_every = std::max(1L, samples / 100);
+
+    for (long k = 0;; ++k) {
+      const double t = k * Ts_;
+      const State& state = integrator_->getState();
+      checkState(state);
+      RunSample sample;
+      sample.time_s = t;
+      sample.load_N = scenario_.load.magnitude_N(t);
+      PerJoint<AngleEstimate> measured;
+      for (Joint j : kJoints) measured[j] = sensors_[j]->sample(plant_.angle_rad(state, j));
+      PerJoint<double> applied;
+      for (Joint j : kJoints) applied[j] = controlJoint(j, state, t, measured, sample.joint[j]);
+      result.record.samples.push_back(sample);
+      if (progress && k % progress_every == 0) progress(static_cast<double>(k) / samples);
+      if (k == samples) break;
+
+      applyValveSetpoints(applied);
+      integrator_->stepTo((k + 1) * Ts_);
+    }
+    if (progress) progress(1.0);
+
+    const SimulationSettings& sim = scenario_.simulation;
+    result.metrics = computeMetrics(result.record, sim.metrics_start_s, sim.metrics_end_s);
+    const TorqueMargin margin = torqueMargin(scenario_, leg_, reference_, duration, Ts_);
+    for (Joint j : kJoints) result.metrics.joint[j].worst_torque_fraction = margin.worst_fraction[j];
+    return result;
+  }
+
+ private:
+  const JointActuator& actuator(Joint j) const { return scenario_.exoskeleton.actuators[j]; }
+
+  // Pressures with u = 0: P_a = P0 + P_AP, P_p = P0.
+  Vec4 restPressures() const {
+    const JointActuator& h = scenario_.exoskeleton.actuators.hip;
+    const JointActuator& k = scenario_.exoskeleton.actuators.knee;
+    return Vec4(h.nominal_pressure_Pa + equilibrium_.anterior_offset_Pa.hip, h.nominal_pressure_Pa,
+                k.nominal_pressure_Pa + equilibrium_.anterior_offset_Pa.knee, k.nominal_pressure_Pa);
+  }
+
+  RunRecord emptyRecord() const {
+    RunRecord r;
+    r.scenario_name = scenario_.name;
+    r.sample_time_s = Ts_;
+    r.thigh_length_m = leg_.thigh_length_m;
+    r.shank_length_m = leg_.shank_length_m;
+    r.foot_length_m = leg_.foot_length_m;
+    r.ankle_height_m = leg_.ankle_height_m;
+    r.load_distance_from_knee_m = leg_.load_distance_from_knee_m;
+    for (Joint j : kJoints) {
+      r.pulley_radius_m[j] = actuator(j).pulley_radius_m;
+      r.muscle_rest_length_m[j] = actuator(j).rest_length_m;
+      r.max_pressure_Pa = std::max(r.max_pressure_Pa, actuator(j).valve.max_pressure_Pa);
+    }
+    return r;
+  }
+
+  // One joint at sample k: measure, compute u(k), record. Returns the command
+  // that reaches the valve now, u(k - d).
+  double controlJoint(Joint j, const State& state, double t, const PerJoint<AngleEstimate>& both,
+                      JointSampleRecord& out) {
+    const JointActuator& a = actuator(j);
+    const double angle = plant_.angle_rad(state, j);
+    const AngleEstimate& measured = both[j];
+
+    ControlInput in;
+    in.time_s = t;
+    in.sample_time_s = Ts_;
+    in.angle_rad = measured.angle_rad;
+    in.velocity_rad_s = measured.velocity_rad_s;
+    in.previous_acceleration_rad_s2 = measured.previous_acceleration_rad_s2;
+    in.reference_now = reference_.at(j, t);
+    in.reference_next = reference_.at(j, t + Ts_);
+    in.reference_after_next = reference_.at(j, t + 2.0 * Ts_);
+    in.lambda_nominal = nominalInputGain(j, both);
+    in.zeta_model_rad_s2 = nominalDriftAcceleration(j, both);
+    in.command_min_Pa = limits_[j].min_Pa;
+    in.command_max_Pa = limits_[j].max_Pa;
+    const double u = controllers_[j]->command_Pa(in);
+
+    const Vector& P = plant_.muscles().pressures_Pa(state);
+    const double Pa = P[2 * index(j)];
+    const double Pp = P[2 * index(j) + 1];
+    const double velocity = plant_.velocity_rad_s(state, j);
+    const PairKinematics kin = pairKinematics(a, angle, velocity);
+    const TorqueEnvelope envelope = torqueEnvelope(a, angle, velocity);
+    out.reference_rad = in.reference_now.angle_rad;
+    out.angle_rad = angle;
+    out.measured_angle_rad = measured.angle_rad;
+    out.velocity_estimate_rad_s = measured.velocity_rad_s;
+    out.command_Pa = u;
+    out.anterior_pressure_Pa = Pa;
+    out.posterior_pressure_Pa = Pp;
+    out.muscle_torque_Nm = pairTorque(a, angle, velocity, Pa, Pp).torque_Nm;
+    out.torque_max_Nm = envelope.max_Nm;
+    out.torque_min_Nm = envelope.min_Nm;
+    out.anterior_contraction_m = kin.anterior_contraction_m;
+    out.posterior_contraction_m = kin.posterior_contraction_m;
+    return dead_time_[j]->push(u);
+  }
+
+  // lambda = dT/d(dP) / M_jj at the measured pose (SPEC section 9).
+  double nominalInputGain(Joint j, const PerJoint<AngleEstimate>& m) const {
+    const MassMatrix M = massMatrix(leg_, m.knee.angle_rad);
+    const double inertia = j == Joint::Hip ? M.m11 : M.m22;
+    return pairInputGain_Nm_per_Pa(actuator(j), m[j].velocity_rad_s) / inertia;
+  }
+
+  // zeta of the nominal model with dP = 0: the joint's acceleration under
+  // gravity, the pairs at their rest pressures and damping, without the
+  // external load (the load is the disturbance the controller rejects); the
+  // coupling to the other joint's motion is part of what zeta leaves out.
+  double nominalDriftAcceleration(Joint j, const PerJoint<AngleEstimate>& m) const {
+    const JointVector q{m.hip.angle_rad, m.knee.angle_rad};
+    const JointVector qd{m.hip.velocity_rad_s, m.knee.velocity_rad_s};
+    const Vec4 rest = restPressures();
+    const double tau_hip = pairTorque(actuator(Joint::Hip), q.hip, qd.hip, rest[0], rest[1]).torque_Nm;
+    const double tau_knee = pairTorque(actuator(Joint::Knee), q.knee, qd.knee, rest[2], rest[3]).torque_Nm;
+    const JointVector acc = forwardDynamics(leg_, q, qd, {tau_hip, tau_knee}, 0.0);
+    return j == Joint::Hip ? acc.hip : acc.knee;
+  }
+
+  void applyValveSetpoints(const PerJoint<double>& applied) {
+    Vec4 setpoints;
+    for (Joint j : kJoints) {
+      const double P0 = actuator(j).nominal_pressure_Pa;
+      setpoints[2 * index(j)] = P0 + applied[j] + equilibrium_.anterior_offset_Pa[j];
+      setpoints[2 * index(j) + 1] = P0 - applied[j];
+    }
+    plant_.muscles().setValveSetpoints_Pa(integrator_->updAdvancedState(), setpoints);
+    integrator_->reinitialize(Stage::Dynamics, false);
+  }
+
+  void checkState(const State& state) const {
+    const double limit = scenario_.simulation.divergence_limit_rad;
+    for (Joint j : kJoints) {
+      const double q = plant_.angle_rad(state, j);
+      const double u = plant_.velocity_rad_s(state, j);
+      const std::string joint = name(j);
+      if (!std::isfinite(q) || std::abs(q) > limit) {
+        throw SimulationDiverged(state.getTime(), joint + " angle [deg]", q * units::kRadToDeg);
+      }
+      if (!std::isfinite(u)) throw SimulationDiverged(state.getTime(), joint + " velocity [deg/s]", u);
+    }
+    const Vector& P = plant_.muscles().pressures_Pa(state);
+    for (int i = 0; i < P.size(); ++i) {
+      if (!std::isfinite(P[i])) throw SimulationDiverged(state.getTime(), "muscle pressure [kPa]", P[i]);
+    }
+  }
+
+  const Scenario& scenario_;
+  const Reference& reference_;
+  double Ts_;
+  JointVector start_;
+  LegParameters leg_;
+  StartEquilibrium equilibrium_;
+  ExoPlant plant_;
+  std::unique_ptr<Integrator> integrator_;
+  PerJoint<std::unique_ptr<JointController>> controllers_;
+  PerJoint<std::unique_ptr<AngleSensor>> sensors_;
+  PerJoint<std::unique_ptr<DeadTimeBuffer>> dead_time_;
+  PerJoint<CommandLimits> limits_;
+};
+
+}  // namespace
+
+SimulationDiverged::SimulationDiverged(double time_s, const std::string& quantity, double value)
+    : std::runtime_error("simulation diverged at t = " + std::to_string(time_s) + " s: " + describe(quantity, value)),
+      time_s_(time_s),
+      quantity_(quantity) {}
+
+SimulationResult simulate(const Scenario& scenario, const Reference& reference, const ProgressCallback& progress) {
+  ClosedLoop loop(scenario, reference);
+  return loop.run(progress);
+}
+
+}  // namespace rehab

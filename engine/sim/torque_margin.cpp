@@ -1,0 +1,37 @@
+#include "engine/sim/torque_margin.h"
+
+#include <cmath>
+
+#include "engine/pam/antagonistic_pair.h"
+#include "engine/plant/two_link_dynamics.h"
+
+namespace rehab {
+
+TorqueMargin torqueMargin(const Scenario& scenario, const LegParameters& leg, const Reference& reference,
+                          double duration_s, double step_s) {
+  TorqueMargin margin;
+  const long steps = std::lround(duration_s / step_s);
+  for (long k = 0; k <= steps; ++k) {
+    const double t = k * step_s;
+    const ReferencePoint h = reference.at(Joint::Hip, t);
+    const ReferencePoint n = reference.at(Joint::Knee, t);
+    const JointVector required =
+        inverseDynamics(leg, {h.angle_rad, n.angle_rad}, {h.velocity_rad_s, n.velocity_rad_s},
+                        {h.acceleration_rad_s2, n.acceleration_rad_s2}, scenario.load.magnitude_N(t));
+    const PerJoint<ReferencePoint> point{h, n};
+    const PerJoint<double> torque{required.hip, required.knee};
+    for (Joint j : kJoints) {
+      const TorqueEnvelope envelope =
+          torqueEnvelope(scenario.exoskeleton.actuators[j], point[j].angle_rad, point[j].velocity_rad_s);
+      const double fraction = torqueFraction(envelope, torque[j]);
+      if (fraction > margin.worst_fraction[j]) {
+        margin.worst_fraction[j] = fraction;
+        margin.worst_time_s[j] = t;
+        margin.required_at_worst_Nm[j] = torque[j];
+      }
+    }
+  }
+  return margin;
+}
+
+}  // namespace rehab
