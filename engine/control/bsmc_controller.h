@@ -1,0 +1,33 @@
+#pragma once
+#include "engine/control/joint_controller.h"
+#include "engine/control/zeta_estimator.h"
+
+namespace rehab {
+
+// Discrete backstepping sliding-mode control of one joint (paper section 3 in
+// SPEC section 9's causal form). With Ts the sample time, y the angle, v its
+// velocity estimate, a(k-1) the last acceleration estimate, y* the reference:
+//   e(k)     = y(k) - y*(k)
+//   y1*(k)   = (y*(k+1) - y*(k)) / Ts - c1 e(k) / Ts
+//   e1(k)    = v(k) - y1*(k)
+//   y1*(k+1) = (y*(k+2) - y*(k+1)) / Ts - c1 (y(k) + Ts v(k) - y*(k+1)) / Ts
+//   y2*(k)   = (y1*(k+1) - y1*(k)) / Ts - c2 e1(k) / Ts
+//   sigma(k) = e2(k-1) + alpha e1(k) + beta e(k),  e2(k-1) = a(k-1) - y2*(k-1) (0 at k = 0)
+//   e2d(k)   = -(rho sw(sigma(k)) + alpha e1(k) + beta e(k)) / (1 + gamma)
+//   u(k)     = sat[(y2*(k) + e2d(k) - zeta_hat(k)) / lambda_hat]
+// sw = sign, or sat(s / phi) with a boundary layer phi > 0. Units: c1, c2,
+// alpha, beta, gamma [-]; rho and phi [rad/s^2]; u [Pa].
+class BsmcController final : public JointController {
+ public:
+  BsmcController(ZetaEstimator zeta, const ControllerGains& gains);
+  double command_Pa(const ControlInput& input) override;
+  void reset() override;
+
+ private:
+  ControllerGains gains_;
+  ZetaHat zeta_hat_;
+  bool first_sample_ = true;
+  double previous_y2_star_rad_s2_ = 0.0;  // y2*(k-1)
+};
+
+}  // namespace rehab

@@ -1,0 +1,33 @@
+#include "engine/control/smc_controller.h"
+
+#include "engine/control/control_input_checks.h"
+#include "engine/control/switching.h"
+
+namespace rehab {
+
+SmcController::SmcController(ZetaEstimator zeta, const ControllerGains& gains)
+    : gains_(gains), zeta_hat_(zeta) {
+  checkGains(gains_);
+}
+
+void SmcController::reset() { zeta_hat_.reset(); }
+
+double SmcController::command_Pa(const ControlInput& in) {
+  const double lambda_hat = checkedLambdaHat(in, gains_.input_gain_scale);
+  const ControllerGains& g = gains_;
+  const ReferencePoint& ref = in.reference_now;
+
+  const double e = in.angle_rad - ref.angle_rad;
+  const double velocity_error = in.velocity_rad_s - ref.velocity_rad_s;
+  const double s = velocity_error + g.alpha * e;
+  // Desired acceleration: follow y*'' while pulling s to zero.
+  const double desired_acceleration = ref.acceleration_rad_s2 - g.alpha * velocity_error -
+                                      g.rho * switching(s, g.phi) - g.k_s * s;
+  const double zeta_hat = zeta_hat_.estimate_rad_s2(in, lambda_hat);
+  const double command = saturate((desired_acceleration - zeta_hat) / lambda_hat,
+                                  in.command_min_Pa, in.command_max_Pa);
+  zeta_hat_.applied(command);
+  return command;
+}
+
+}  // namespace rehab

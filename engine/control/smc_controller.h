@@ -1,0 +1,25 @@
+#pragma once
+#include "engine/control/joint_controller.h"
+#include "engine/control/zeta_estimator.h"
+
+namespace rehab {
+
+// Conventional discrete sliding-mode control of one joint, the paper's
+// baseline (SPEC section 9):
+//   e(k) = y(k) - y*(k)
+//   s(k) = (v(k) - y*'(k)) + alpha e(k)
+//   u(k) = sat[(y*''(k) - zeta_hat(k) - alpha (v(k) - y*'(k)) - rho sw(s) - k_s s) / lambda_hat]
+// sw = sign, or sat(s / phi) with a boundary layer phi > 0. Units: alpha and
+// k_s [1/s], rho [rad/s^2], phi [rad/s] (the unit of s), u [Pa].
+class SmcController final : public JointController {
+ public:
+  SmcController(ZetaEstimator zeta, const ControllerGains& gains);
+  double command_Pa(const ControlInput& input) override;
+  void reset() override;
+
+ private:
+  ControllerGains gains_;
+  ZetaHat zeta_hat_;
+};
+
+}  // namespace rehab
