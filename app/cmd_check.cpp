@@ -1,17 +1,50 @@
-// Placeholder until this command is implemented (see its issue).
+// rehabsim check FILE... [--set key=value]...: validate scenario files
+// without running them.
+#include "app/cmd_check.h"
+
 #include <iostream>
+#include <memory>
 
 #include "app/commands.h"
+#include "dsl/load_scenario.h"
 
 namespace rehab::app {
 
+namespace {
+
+std::string plural(int n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
+
+}  // namespace
+
+int checkScenarioFiles(const std::vector<std::string>& files, const std::vector<std::string>& overrides,
+                       std::ostream& out, std::ostream& err) {
+  dsl::LoadOptions options;
+  options.overrides = overrides;
+  bool all_ok = true;
+  for (const std::string& file : files) {
+    const dsl::LoadResult result = dsl::loadScenarioFile(file, options);
+    err << result.formattedDiagnostics();
+    const int warnings = result.diagnostics.warningCount();
+    if (result.ok()) {
+      out << file << ": OK, " << plural(static_cast<int>(result.runs.size()), "run")
+          << (warnings > 0 ? ", " + plural(warnings, "warning") : std::string()) << "\n";
+    } else {
+      all_ok = false;
+      err << file << ": " << plural(result.diagnostics.errorCount(), "error")
+          << (warnings > 0 ? ", " + plural(warnings, "warning") : std::string()) << "\n";
+    }
+  }
+  return all_ok ? kExitOk : kExitFailure;
+}
+
 void addCheckCommand(CLI::App& root, Action& action) {
-  CLI::App* sub = root.add_subcommand("check", "(not yet available)");
-  sub->callback([&action] {
-    action = [] {
-      std::cerr << "rehabsim check: not yet available in this build\n";
-      return kExitFailure;
-    };
+  CLI::App* sub = root.add_subcommand("check", "Check scenario files without running them (exit 0: no errors)");
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto overrides = std::make_shared<std::vector<std::string>>();
+  sub->add_option("files", *files, "Scenario files (.rehab)")->required();
+  sub->add_option("--set", *overrides, "Override a setting, e.g. --set gait.frequency=0.5Hz (repeatable)");
+  sub->callback([&action, files, overrides] {
+    action = [files, overrides] { return checkScenarioFiles(*files, *overrides, std::cout, std::cerr); };
   });
 }
 

@@ -34,8 +34,11 @@ const char* label(Severity s) {
 }  // namespace
 
 std::string formatDiagnostic(const Diagnostic& d, const std::string& source_line) {
-  std::string out = d.location.file + ":" + std::to_string(d.location.line) + ":" +
-                    std::to_string(d.location.column) + ": " + label(d.severity) + ": " + d.message + "\n";
+  // Line 0 is a diagnostic about a whole file (e.g. one that cannot be read).
+  const std::string place = d.location.line > 0 ? d.location.file + ":" + std::to_string(d.location.line) + ":" +
+                                                      std::to_string(d.location.column)
+                                                : d.location.file;
+  std::string out = place + ": " + label(d.severity) + ": " + d.message + "\n";
   if (!source_line.empty()) {
     out += "  " + source_line + "\n  ";
     // Keep tabs so the caret lines up under the same column.

@@ -40,7 +40,7 @@ class Diagnostics {
 };
 
 // One diagnostic as the user sees it:
-//   file:line:col: error: message
+//   file:line:col: error: message   (file: error: message when line is 0)
 //     <the source line>
 //     <spaces>^
 // `source_line` is the text of the line (without newline); empty leaves out

@@ -1,0 +1,174 @@
+#include "dsl/checker.h"
+
+#include <cmath>
+
+#include "dsl/keys.h"
+#include "dsl/value_reader.h"
+#include "engine/model/units.h"
+
+namespace rehab::dsl {
+
+void applyAssignment(RunState& state, const Assignment& a, Diagnostics& diagnostics) {
+  const KeySpec* spec = KeyTable::instance().find(a.key);
+  if (!spec) {
+    // The flattener only passes known keys on; sweeps and overrides are
+    // looked up before they get here.
+    throw std::logic_error("applyAssignment: unknown key " + a.key);
+  }
+  if (a.scope >= 0) {
+    auto [it, first] = state.seen.emplace(std::make_pair(a.scope, spec->slot), a.location);
+    if (!first) {
+      const std::string what = spec->slot == a.key ? "'" + a.written + "'" : "'" + a.written + "' (" + spec->slot + ")";
+      diagnostics.error(a.location, "duplicate key: " + what + " is already set on line " +
+                                        std::to_string(it->second.line));
+      return;
+    }
+  }
+  const int errors_before = diagnostics.errorCount();
+  ValueReader reader(diagnostics, a.written);
+  KeyContext context{state, reader, a};
+  spec->apply(context);
+  if (diagnostics.errorCount() == errors_before) state.set_at[spec->slot] = a.location;
+}
+
+namespace {
+
+std::string deg(double rad) { return formatNumber(rad * units::kRadToDeg) + " deg"; }
+
+const SourceLocation& placeOf(const RunState& s, const SourceLocation& fallback, std::initializer_list<const char*> slots) {
+  for (const char* slot : slots) {
+    auto it = s.set_at.find(slot);
+    if (it != s.set_at.end()) return it->second;
+  }
+  return fallback;
+}
+
+bool isSet(const RunState& s, const char* slot) { return s.set_at.count(slot) > 0; }
+
+void resolveRatedLoad(RunState& s) {
+  const double rated = ratedLoad_N(s.scenario.subject);
+  LoadProfile& load = s.scenario.load;
+  if (s.constant_rated) load.constant_N = rated;
+  if (s.ramp_from_rated) load.ramp_from_N = rated;
+  if (s.ramp_to_rated) load.ramp_to_N = rated;
+  for (std::size_t i = 0; i < s.step_rated.size() && i < load.steps.size(); ++i) {
+    if (s.step_rated[i]) load.steps[i].force_N = rated;
+  }
+}
+
+void checkLoad(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  const Scenario& sc = s.scenario;
+  const double shank_m = winterSegments(sc.subject).shank.length_m;
+  if (sc.load.distance_from_knee_m > shank_m) {
+    d.error(placeOf(s, fallback, {"load.at"}),
+            "the load point " + formatNumber(sc.load.distance_from_knee_m * 100.0) +
+                " cm from the knee is beyond the ankle: the shank of a " + formatNumber(sc.subject.height_m) +
+                " m subject is " + formatNumber(shank_m * 100.0) + " cm long (0.246 x height)");
+  }
+  const double rated = ratedLoad_N(sc.subject);
+  const double peak = sc.load.peak_N();
+  if (peak > rated + 1e-9) {
+    d.warning(placeOf(s, fallback, {"load.profile"}),
+              "the load peaks at " + formatNumber(peak) + " N, above the rated load of " + formatNumber(rated) +
+                  " N for a " + formatNumber(sc.subject.mass_kg) + " kg subject (0.5 x 0.161 x mass x 10 m/s^2)");
+  }
+}
+
+void checkRunLength(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  if (isSet(s, "simulation.duration") && isSet(s, "gait.cycles")) {
+    const SourceLocation& a = s.set_at["simulation.duration"];
+    const SourceLocation& b = s.set_at["gait.cycles"];
+    const bool duration_later = a.file == b.file ? (a.line > b.line || (a.line == b.line && a.column > b.column))
+                                                 : true;
+    d.error(duration_later ? a : b, "both 'duration' and 'cycles' set the length of the run: keep one");
+  }
+  const SimulationSettings& sim = s.scenario.simulation;
+  const bool window = sim.metrics_end_s > 0.0;
+  if (window && sim.metrics_end_s > s.scenario.duration_s() + 1e-9) {
+    d.error(placeOf(s, fallback, {"simulation.metrics_window"}),
+            "the metrics window ends at " + formatNumber(sim.metrics_end_s) + " s, after the run (" +
+                formatNumber(s.scenario.duration_s()) + " s)");
+  }
+  if (sim.sample_time_s * 2.0 > s.scenario.duration_s()) {
+    d.error(placeOf(s, fallback, {"simulation.sample_time", "simulation.duration", "gait.cycles"}),
+            "the run (" + formatNumber(s.scenario.duration_s()) + " s) is shorter than two samples of " +
+                formatNumber(sim.sample_time_s * 1000.0) + " ms");
+  }
+}
+
+void checkActuators(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  for (Joint j : kJoints) {
+    const JointActuator& a = s.scenario.exoskeleton.actuators[j];
+    const std::string joint = name(j);
+    const std::string prefix = "exoskeleton." + joint + ".";
+    const SourceLocation& where =
+        placeOf(s, fallback, {(prefix + "valve.max_pressure").c_str(), "exoskeleton.valve.max_pressure",
+                              (prefix + "valve.min_pressure").c_str(), "exoskeleton.valve.min_pressure",
+                              (prefix + "nominal_pressure").c_str(), "exoskeleton.nominal_pressure"});
+    if (!(a.valve.min_pressure_Pa < a.valve.max_pressure_Pa)) {
+      d.error(where, "the " + joint + " valve's minimum pressure (" + formatNumber(a.valve.min_pressure_Pa / 1e3) +
+                         " kPa) must be below its maximum (" + formatNumber(a.valve.max_pressure_Pa / 1e3) + " kPa)");
+    } else if (a.nominal_pressure_Pa < a.valve.min_pressure_Pa || a.nominal_pressure_Pa > a.valve.max_pressure_Pa) {
+      d.error(where, "the " + joint + " nominal pressure P0 = " + formatNumber(a.nominal_pressure_Pa / 1e3) +
+                         " kPa is outside the valve's " + formatNumber(a.valve.min_pressure_Pa / 1e3) + " .. " +
+                         formatNumber(a.valve.max_pressure_Pa / 1e3) + " kPa");
+    }
+    if (a.initial_contraction_m > kPamMaxContractionFraction * a.rest_length_m) {
+      d.error(placeOf(s, fallback, {(prefix + "initial_contraction").c_str(), "exoskeleton.initial_contraction",
+                                    (prefix + "rest_length").c_str(), "exoskeleton.rest_length"}),
+              "the " + joint + " muscles' initial contraction y0 = " + formatNumber(a.initial_contraction_m * 1e3) +
+                  " mm exceeds 30 % of their rest length (" + formatNumber(a.rest_length_m * 1e3) + " mm)");
+    }
+  }
+}
+
+void checkController(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  const ControllerConfig& c = s.scenario.controller;
+  const SourceLocation& kind_at = placeOf(s, fallback, {"controller.kind"});
+  if (c.kind == ControllerKind::Pid) {
+    for (Joint j : kJoints) {
+      if (c.gains[j].kp_Pa_per_rad <= 0.0) {
+        d.error(kind_at, std::string("a pid controller needs 'kp' for the ") + name(j) +
+                             " (write controller.kp or controller." + name(j) + ".kp, e.g. 500 kPa/rad)");
+      }
+    }
+    return;
+  }
+  if (c.kind != ControllerKind::Bsmc) return;
+  for (Joint j : kJoints) {
+    const double bracket = bsmcStabilityBracket(c.gains[j], s.scenario.simulation.sample_time_s);
+    if (bracket <= 0.0) {
+      const std::string p = std::string("controller.") + name(j) + ".";
+      d.warning(placeOf(s, kind_at, {(p + "gamma").c_str(), (p + "beta").c_str(), (p + "alpha").c_str(),
+                                     "controller.gamma", "controller.beta", "controller.alpha"}),
+                std::string("the ") + name(j) + " BSMC gains violate eq. 29: gamma - gamma^2 beta^2 / 4 - " +
+                    "alpha^2 gamma^2 / (4 (1 - Ts^2)) - Ts^2 = " + formatNumber(bracket) + " is not positive");
+    }
+  }
+}
+
+void checkRangeOfMotion(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  for (Joint j : kJoints) {
+    const AngleRange& r = s.scenario.gait.range[j];
+    const AngleRange& rom = s.range_of_motion[j];
+    const std::string joint = name(j);
+    if (r.min_rad < rom.min_rad - 1e-12 || r.max_rad > rom.max_rad + 1e-12) {
+      d.warning(placeOf(s, fallback, {("gait." + joint + ".range").c_str(), ("subject." + joint + ".rom").c_str()}),
+                "the " + joint + " range " + deg(r.min_rad) + " .. " + deg(r.max_rad) +
+                    " leaves the subject's range of motion " + deg(rom.min_rad) + " .. " + deg(rom.max_rad));
+    }
+  }
+}
+
+}  // namespace
+
+void finishRun(RunState& state, const SourceLocation& fallback, Diagnostics& diagnostics) {
+  resolveRatedLoad(state);
+  checkLoad(state, fallback, diagnostics);
+  checkRunLength(state, fallback, diagnostics);
+  checkActuators(state, fallback, diagnostics);
+  checkController(state, fallback, diagnostics);
+  checkRangeOfMotion(state, fallback, diagnostics);
+}
+
+}  // namespace rehab::dsl

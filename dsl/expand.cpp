@@ -1,0 +1,130 @@
+#include "dsl/expand.h"
+
+#include <cctype>
+#include <set>
+
+#include "dsl/checker.h"
+#include "dsl/keys.h"
+
+namespace rehab::dsl {
+
+namespace {
+
+// Lower-case letters, digits and '.', everything else folded into single
+// '-'; a space between a number and its unit is dropped ("0.2 Hz" -> "0.2hz").
+std::string slug(const std::string& text) {
+  std::string out;
+  bool dash = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == ' ' && i > 0 && i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i - 1])) &&
+        std::isalpha(static_cast<unsigned char>(text[i + 1]))) {
+      continue;
+    }
+    if (std::isalnum(c) || c == '.') {
+      if (dash && !out.empty()) out += '-';
+      dash = false;
+      out += static_cast<char>(std::tolower(c));
+    } else {
+      dash = true;
+    }
+  }
+  if (out.size() > 60) out.resize(60);
+  return out;
+}
+
+std::string lastPart(const std::string& key) {
+  const std::size_t dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+std::string twoDigits(std::size_t n) { return (n < 10 ? "0" : "") + std::to_string(n); }
+
+}  // namespace
+
+std::vector<ScenarioRun> expandRuns(const Document& doc, const std::vector<Assignment>& overrides,
+                                    Diagnostics& diagnostics) {
+  const KeyTable& keys = KeyTable::instance();
+  RunState base;
+  base.scenario.name = doc.name;
+  base.scenario.source_text = doc.source_text;
+  Diagnostics base_diagnostics;
+  for (const Assignment& a : doc.base) applyAssignment(base, a, base_diagnostics);
+  const bool base_ok = !base_diagnostics.hasErrors();
+  diagnostics.append(base_diagnostics);
+
+  std::set<std::string> overridden;
+  for (const Assignment& o : overrides) overridden.insert(keys.find(o.key)->slot);
+  std::vector<const SweepAxis*> sweeps;
+  for (const SweepAxis& axis : doc.sweeps) {
+    if (!overridden.count(keys.find(axis.key.key)->slot)) sweeps.push_back(&axis);
+  }
+
+  const std::size_t sessions = doc.has_protocol ? doc.sessions.size() : 1;
+  std::size_t combinations = 1;
+  for (const SweepAxis* axis : sweeps) {
+    combinations *= axis->values.size();
+    if (combinations * std::max<std::size_t>(sessions, 1) > kMaxRuns) {
+      diagnostics.error(doc.sweeps.front().key.location,
+                        "the sweeps expand to more than " + std::to_string(kMaxRuns) + " runs");
+      return {};
+    }
+  }
+
+  std::vector<ScenarioRun> runs;
+  std::set<std::string> ids;
+  const std::string base_id = slug(doc.name).empty() ? "scenario" : slug(doc.name);
+  for (std::size_t s = 0; s < sessions; ++s) {
+    const Session* session = doc.has_protocol ? &doc.sessions[s] : nullptr;
+    for (std::size_t combination = 0; combination < combinations; ++combination) {
+      // Mixed-radix digits of `combination`, the last sweep varying fastest.
+      std::vector<std::size_t> pick(sweeps.size());
+      std::size_t rest = combination;
+      for (std::size_t k = sweeps.size(); k-- > 0;) {
+        pick[k] = rest % sweeps[k]->values.size();
+        rest /= sweeps[k]->values.size();
+      }
+
+      ScenarioRun run;
+      RunState state = base;
+      std::string id = base_id;
+      std::string name = doc.name;
+      if (session) {
+        for (const Assignment& a : session->assignments) applyAssignment(state, a, run.diagnostics);
+        run.settings.emplace_back("session", session->name);
+        id += "_s" + twoDigits(s + 1) + (slug(session->name).empty() ? "" : "-" + slug(session->name));
+        name += ": " + session->name;
+      }
+      std::string described;
+      for (std::size_t k = 0; k < sweeps.size(); ++k) {
+        const SweepAxis& axis = *sweeps[k];
+        Assignment a = axis.key;
+        a.value = axis.values[pick[k]];
+        a.location = a.value.has_label ? a.value.label_location : a.value.location;  // checks point at the value
+        a.scope = -1;
+        applyAssignment(state, a, run.diagnostics);
+        const std::string shown = a.value.has_label ? a.value.label : a.value.source;
+        run.settings.emplace_back(axis.key.key, shown);
+        id += "_" + slug(lastPart(axis.key.key)) + "-" + slug(shown);
+        described += (described.empty() ? "" : ", ") + lastPart(axis.key.key) + " = " + shown;
+      }
+      for (const Assignment& o : overrides) applyAssignment(state, o, run.diagnostics);
+      finishRun(state, doc.name_location, run.diagnostics);
+
+      if (!described.empty()) name += " [" + described + "]";
+      // Distinct values can share a slug ("0.5 Hz", "0.5Hz"): number the later ones.
+      std::string unique = id;
+      for (int n = 2; ids.count(unique); ++n) unique = id + "-" + std::to_string(n);
+      ids.insert(unique);
+      run.id = unique;
+      state.scenario.name = name;
+      run.scenario = std::move(state.scenario);
+      run.valid = base_ok && !run.diagnostics.hasErrors();
+      diagnostics.append(run.diagnostics);
+      runs.push_back(std::move(run));
+    }
+  }
+  return runs;
+}
+
+}  // namespace rehab::dsl

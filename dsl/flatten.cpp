@@ -1,0 +1,288 @@
+#include "dsl/flatten.h"
+
+#include <algorithm>
+
+#include "dsl/keys.h"
+#include "dsl/parser.h"
+#include "dsl/suggest.h"
+
+namespace rehab::dsl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Includes nested deeper than this are refused (a cycle is caught earlier;
+// this bounds a long chain of distinct files).
+constexpr std::size_t kMaxIncludeDepth = 32;
+
+std::string join(const std::string& prefix, const std::string& rest) {
+  return prefix.empty() ? rest : prefix + "." + rest;
+}
+
+struct FileContext {
+  std::string display;    // as shown in diagnostics
+  fs::path directory;     // where its includes are looked for
+  fs::path display_directory;
+  int scope = 0;
+};
+
+enum class Place { Top, Session };
+
+class Flattener {
+ public:
+  Flattener(const FileReader& reader, Diagnostics& d, SourceSet& sources, Document& doc)
+      : reader_(reader), diagnostics_(d), sources_(sources), doc_(doc), keys_(KeyTable::instance()) {}
+
+  void run(const std::string& text, const std::string& display, const fs::path& path) {
+    sources_.add(display, text);
+    doc_.source_text = text;
+    doc_.name = fs::path(display).stem().string();
+    if (doc_.name.empty()) doc_.name = "scenario";
+    doc_.name_location = {display, 1, 1};
+    FileContext fc{display, path.parent_path(), fs::path(display).parent_path(), next_scope_++};
+    stack_.push_back({identity(path), display});
+    const FileSyntax syntax = parseFile(text, display, diagnostics_);
+    items(syntax.items, fc, Place::Top, doc_.base);
+  }
+
+ private:
+  void items(const std::vector<Item>& list, const FileContext& fc, Place place, std::vector<Assignment>& out) {
+    for (const Item& item : list) {
+      switch (item.kind) {
+        case ItemKind::Entry: entry(item, "", fc, out); break;
+        case ItemKind::Section: section(item, "", fc, out); break;
+        case ItemKind::Include: include(item, fc, place, out); break;
+        case ItemKind::Scenario:
+          if (place == Place::Session) {
+            diagnostics_.error(item.location, "a scenario cannot be inside a session");
+          } else if (seen_scenario_) {
+            diagnostics_.error(item.location, "a second scenario block: one file describes one scenario");
+          } else {
+            seen_scenario_ = true;
+            if (item.has_label) {
+              doc_.name = item.label;
+              doc_.name_location = item.label_location;
+            } else {
+              doc_.name_location = item.location;
+            }
+            items(item.items, fc, place, out);
+          }
+          break;
+        case ItemKind::Sweep:
+          if (place == Place::Session) {
+            diagnostics_.error(item.location, "a sweep cannot be inside a session: put it beside the protocol");
+          } else {
+            sweep(item, fc);
+          }
+          break;
+        case ItemKind::Protocol:
+          if (place == Place::Session) {
+            diagnostics_.error(item.location, "a protocol cannot be inside a session");
+          } else if (doc_.has_protocol) {
+            diagnostics_.error(item.location, "a second protocol: a scenario has at most one");
+          } else {
+            protocol(item, fc);
+          }
+          break;
+        case ItemKind::Session:
+          diagnostics_.error(item.location, "a session belongs inside a protocol { ... }");
+          break;
+      }
+    }
+  }
+
+  // Checks that path (under prefix) names sections down to its last part,
+  // which must be a key (want_key) or a section. Reports the first unknown part.
+  bool resolve(const std::string& prefix, const KeyPath& path, bool want_key) {
+    std::string current = prefix;
+    for (std::size_t i = 0; i < path.parts.size(); ++i) {
+      const std::string& part = path.parts[i];
+      const std::string next = join(current, part);
+      const bool last = i + 1 == path.parts.size();
+      const bool ok = (last && want_key) ? keys_.find(next) != nullptr : keys_.isSection(next);
+      if (!ok) {
+        std::string message;
+        if (last && want_key && keys_.isSection(next)) {
+          message = "'" + part + "' is a section, not a key: write " + part + " { ... } or " + part + ".KEY = value";
+        } else if (!(last && want_key) && keys_.find(next)) {
+          message = "'" + part + "' is a key, not a section: write " + part + " = value";
+        } else {
+          message = std::string("unknown ") + (last && want_key ? "key" : "section") + " '" + part + "'" +
+                    (current.empty() ? "" : " in '" + current + "'") + didYouMean(part, keys_.children(current));
+        }
+        diagnostics_.error(path.locations[i], message);
+        return false;
+      }
+      current = next;
+    }
+    return true;
+  }
+
+  void entry(const Item& item, const std::string& prefix, const FileContext& fc, std::vector<Assignment>& out) {
+    if (!resolve(prefix, item.path, true)) return;
+    rejectLabels(item.value);
+    Assignment a;
+    a.key = join(prefix, item.path.text());
+    a.written = item.path.text();
+    a.section = prefix;
+    a.location = item.path.locations.front();
+    a.value = item.value;
+    a.directory = fc.directory;
+    a.scope = fc.scope;
+    out.push_back(std::move(a));
+  }
+
+  void section(const Item& item, const std::string& prefix, const FileContext& fc, std::vector<Assignment>& out) {
+    if (!resolve(prefix, item.path, false)) return;
+    const std::string full = join(prefix, item.path.text());
+    if (item.has_label) {
+      if (keys_.find(full)) {
+        // `controller bsmc { ... }` is `controller = bsmc` plus the entries.
+        Assignment a;
+        a.key = full;
+        a.written = item.path.text();
+        a.section = prefix;
+        a.location = item.label_location;
+        a.value.kind = ValueKind::Word;
+        a.value.location = item.label_location;
+        a.value.text = a.value.source = item.label;
+        a.directory = fc.directory;
+        a.scope = fc.scope;
+        out.push_back(std::move(a));
+      } else {
+        diagnostics_.error(item.label_location, "a '" + full + "' section takes no label");
+      }
+    }
+    for (const Item& sub : item.items) {
+      if (sub.kind == ItemKind::Entry) {
+        entry(sub, full, fc, out);
+      } else if (sub.kind == ItemKind::Section) {
+        section(sub, full, fc, out);
+      } else {
+        diagnostics_.error(sub.location, "only entries and sections can be inside the '" + full +
+                                             "' section; put include, sweep, protocol and scenario at the top");
+      }
+    }
+  }
+
+  void include(const Item& item, const FileContext& fc, Place place, std::vector<Assignment>& out) {
+    const fs::path resolved = fc.directory / item.label;
+    const std::string display = (fc.display_directory / item.label).lexically_normal().generic_string();
+    if (item.label.empty()) {
+      diagnostics_.error(item.label_location, "include needs a file name");
+      return;
+    }
+    const std::string id = identity(resolved);
+    for (const auto& [open_id, open_display] : stack_) {
+      if (open_id == id) {
+        std::string chain;
+        bool in_cycle = false;
+        for (const auto& [sid, sdisplay] : stack_) {
+          if (sid == id) in_cycle = true;
+          if (in_cycle) chain += sdisplay + " -> ";
+        }
+        diagnostics_.error(item.label_location, "include cycle: " + chain + display);
+        return;
+      }
+    }
+    if (stack_.size() >= kMaxIncludeDepth) {
+      diagnostics_.error(item.label_location,
+                         "includes nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
+      return;
+    }
+    const std::optional<std::string> text = reader_ ? reader_(resolved) : std::nullopt;
+    if (!text) {
+      diagnostics_.error(item.label_location, "cannot read included file '" + display + "'");
+      return;
+    }
+    sources_.add(display, *text);
+    FileContext inner{display, resolved.parent_path(), fs::path(display).parent_path(), next_scope_++};
+    stack_.push_back({id, display});
+    const FileSyntax syntax = parseFile(*text, display, diagnostics_);
+    items(syntax.items, inner, place, out);
+    stack_.pop_back();
+  }
+
+  void sweep(const Item& item, const FileContext& fc) {
+    if (!resolve("", item.path, true)) return;
+    SweepAxis axis;
+    axis.key.key = axis.key.written = item.path.text();
+    axis.key.location = item.path.locations.front();
+    axis.key.directory = fc.directory;
+    const KeySpec* spec = keys_.find(axis.key.key);
+    for (const SweepAxis& other : doc_.sweeps) {
+      if (keys_.find(other.key.key)->slot == spec->slot) {
+        diagnostics_.error(axis.key.location, "'" + axis.key.key + "' is swept twice (first at line " +
+                                                  std::to_string(other.key.location.line) + ")");
+        return;
+      }
+    }
+    if (item.value.items.empty()) {
+      diagnostics_.error(item.value.location, "a sweep needs at least one value");
+      return;
+    }
+    for (const Value& v : item.value.items) {
+      for (const Value& part : v.items) rejectLabels(part);
+      axis.values.push_back(v);
+    }
+    doc_.sweeps.push_back(std::move(axis));
+  }
+
+  void protocol(const Item& item, const FileContext& fc) {
+    doc_.has_protocol = true;
+    doc_.protocol_name = item.label;
+    for (const Item& sub : item.items) {
+      if (sub.kind != ItemKind::Session) {
+        diagnostics_.error(sub.location, "a protocol holds only sessions: session \"name\" { ... }");
+        continue;
+      }
+      if (!sub.has_label || sub.label.empty()) {
+        diagnostics_.error(sub.location, "a session needs a name: session \"week 1\" { ... }");
+        continue;
+      }
+      Session session;
+      session.name = sub.label;
+      session.location = sub.label_location;
+      FileContext inner = fc;
+      inner.scope = next_scope_++;
+      items(sub.items, inner, Place::Session, session.assignments);
+      doc_.sessions.push_back(std::move(session));
+    }
+    if (doc_.sessions.empty()) diagnostics_.error(item.location, "a protocol needs at least one session");
+  }
+
+  void rejectLabels(const Value& v) {
+    if (v.has_label) {
+      diagnostics_.error(v.label_location, "a label (\"" + v.label + "\": value) is allowed only in a sweep list");
+    }
+    for (const Value& part : v.items) rejectLabels(part);
+  }
+
+  static std::string identity(const fs::path& p) {
+    std::error_code ec;
+    fs::path full = fs::weakly_canonical(p, ec);
+    if (ec) full = fs::absolute(p, ec).lexically_normal();
+    return full.generic_string();
+  }
+
+  const FileReader& reader_;
+  Diagnostics& diagnostics_;
+  SourceSet& sources_;
+  Document& doc_;
+  const KeyTable& keys_;
+  std::vector<std::pair<std::string, std::string>> stack_;  // (identity, display) of open files
+  int next_scope_ = 0;
+  bool seen_scenario_ = false;
+};
+
+}  // namespace
+
+Document flattenScenario(const std::string& text, const std::string& display_name, const fs::path& path,
+                         const FileReader& reader, Diagnostics& diagnostics, SourceSet& sources) {
+  Document doc;
+  Flattener(reader, diagnostics, sources, doc).run(text, display_name, path);
+  return doc;
+}
+
+}  // namespace rehab::dsl

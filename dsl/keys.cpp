@@ -1,0 +1,578 @@
+#include "dsl/keys.h"
+
+#include <cmath>
+
+#include "engine/model/pam_coefficients.h"
+#include "engine/model/units.h"
+
+namespace rehab::dsl {
+
+PerJoint<AngleRange> defaultRangeOfMotion() {
+  return {{units::deg(-30.0), units::deg(120.0)}, {units::deg(-135.0), units::deg(0.0)}};
+}
+
+void KeyTable::add(std::string key, std::string slot, KeyApply apply) {
+  std::string prefix;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    children_[prefix].insert(part);
+    if (dot == std::string::npos) break;
+    prefix = key.substr(0, dot);
+    start = dot + 1;
+  }
+  index_[key] = keys_.size();
+  keys_.push_back({std::move(key), std::move(slot), std::move(apply)});
+}
+
+const KeySpec* KeyTable::find(const std::string& key) const {
+  auto it = index_.find(key);
+  return it == index_.end() ? nullptr : &keys_[it->second];
+}
+
+bool KeyTable::isSection(const std::string& prefix) const { return children_.count(prefix) > 0; }
+
+std::vector<std::string> KeyTable::children(const std::string& prefix) const {
+  auto it = children_.find(prefix);
+  if (it == children_.end()) return {};
+  return {it->second.begin(), it->second.end()};
+}
+
+namespace {
+
+// A QuantitySpec with its bounds given in its own unit.
+QuantitySpec q(Dimension d, const char* what, const char* unit, double unit_si, double min, double max,
+               bool min_exclusive = false) {
+  return {d, what, unit, unit_si, min * unit_si, max * unit_si, min_exclusive};
+}
+
+// Dimensions beyond the base ones.
+constexpr Dimension kAngularVelocity{0, 0, -1, 1};
+constexpr Dimension kAngularAcceleration{0, 0, -2, 1};
+constexpr Dimension kStiffness{0, 1, -2, 0};          // N/m
+constexpr Dimension kDamping{0, 1, -1, 0};            // N s/m
+constexpr Dimension kStiffnessPerPressure{1, 0, 0, 0};  // N/(m Pa) = m
+constexpr Dimension kDampingPerPressure{1, 0, 1, 0};    // N s/(m Pa) = m s
+constexpr Dimension kForcePerPressure{2, 0, 0, 0};      // N/Pa = m^2
+constexpr Dimension kRotaryDamping{2, 1, -1, -1};       // N m s/rad
+constexpr Dimension kPressurePerAngle{-1, 1, -2, -1};   // Pa/rad
+constexpr Dimension kPressurePerAngleTime{-1, 1, -3, -1};  // Pa/(rad s)
+constexpr Dimension kPressureTimePerAngle{-1, 1, -1, -1};  // Pa s/rad
+
+const QuantitySpec kPlainGain = q(dim::kNone, "a plain number", "", 1.0, 0.0, 1.0e6);
+const QuantitySpec kFraction = q(dim::kNone, "a fraction", "", 1.0, 0.0, 1.0);
+const QuantitySpec kForce = q(dim::kForce, "a force", "N", 1.0, 0.0, 2000.0);
+const QuantitySpec kLoadTime = q(dim::kTime, "a time", "s", 1.0, 0.0, 36000.0);
+const QuantitySpec kJointAngle = q(dim::kAngle, "an angle", "deg", units::kDegToRad, -180.0, 180.0);
+const QuantitySpec kPressure = q(dim::kPressure, "a pressure", "kPa", units::kKpaToPa, 0.0, 1500.0);
+
+const std::vector<std::string> kJointPrefixes = {"", "hip.", "knee."};
+
+// The joints a key variant applies to: "" = both.
+std::vector<Joint> jointsOf(const std::string& variant) {
+  if (variant == "hip.") return {Joint::Hip};
+  if (variant == "knee.") return {Joint::Knee};
+  return {Joint::Hip, Joint::Knee};
+}
+
+class Builder {
+ public:
+  explicit Builder(KeyTable& t) : table_(t) {}
+
+  // A key (and its aliases, same slot) holding one quantity.
+  void quantity(const std::string& key, QuantitySpec spec, std::function<void(RunState&, double)> set,
+                const std::vector<std::string>& aliases = {}) {
+    KeyApply apply = [spec, set](KeyContext& c) {
+      if (auto v = c.read.quantity(c.value(), spec)) set(c.state, *v);
+    };
+    add(key, apply, aliases);
+  }
+
+  // section.name, section.hip.name, section.knee.name (plus aliases of name).
+  void jointQuantity(const std::string& section, const std::string& name, QuantitySpec spec,
+                     std::function<void(RunState&, Joint, double)> set, const std::vector<std::string>& aliases = {}) {
+    for (const std::string& variant : kJointPrefixes) {
+      const std::vector<Joint> joints = jointsOf(variant);
+      std::vector<std::string> full_aliases;
+      for (const std::string& a : aliases) full_aliases.push_back(section + "." + variant + a);
+      quantity(section + "." + variant + name, spec, [joints, set](RunState& s, double v) {
+        for (Joint j : joints) set(s, j, v);
+      }, full_aliases);
+    }
+  }
+
+  void add(const std::string& key, const KeyApply& apply, const std::vector<std::string>& aliases = {}) {
+    table_.add(key, key, apply);
+    for (const std::string& a : aliases) table_.add(a, key, apply);
+  }
+
+  void addInSlot(const std::string& key, const std::string& slot, const KeyApply& apply) {
+    table_.add(key, slot, apply);
+  }
+
+ private:
+  KeyTable& table_;
+};
+
+JointActuator& actuator(RunState& s, Joint j) { return s.scenario.exoskeleton.actuators[j]; }
+ControllerGains& gains(RunState& s, Joint j) { return s.scenario.controller.gains[j]; }
+
+// --- subject ---
+void subjectKeys(Builder& b) {
+  b.quantity("subject.mass", q(dim::kMass, "a mass", "kg", 1.0, 20.0, 250.0),
+             [](RunState& s, double v) { s.scenario.subject.mass_kg = v; });
+  b.quantity("subject.height", q(dim::kLength, "a length", "m", 1.0, 1.0, 2.3),
+             [](RunState& s, double v) { s.scenario.subject.height_m = v; });
+  for (Joint j : kJoints) {
+    const std::string key = std::string("subject.") + name(j) + ".rom";
+    b.add(key, [j](KeyContext& c) {
+      if (auto r = c.read.range(c.value(), kJointAngle)) c.state.range_of_motion[j] = {r->first, r->second};
+    });
+  }
+}
+
+// --- exoskeleton ---
+void muscleKeys(Builder& b, const std::string& prefix, const std::vector<Joint>& joints) {
+  struct Muscle {
+    const char* name;
+    bool anterior;
+    bool posterior;
+  };
+  const Muscle muscles[] = {{"anterior", true, false}, {"posterior", false, true}, {"muscles", true, true}};
+  for (const Muscle& m : muscles) {
+    const std::string base = prefix + m.name;
+    auto each = [joints, m](RunState& s, const std::function<void(PamCoefficients&)>& f) {
+      for (Joint j : joints) {
+        if (m.anterior) f(actuator(s, j).anterior);
+        if (m.posterior) f(actuator(s, j).posterior);
+      }
+    };
+    // A named set of Lilly & Quesada's Table I: exoskeleton.hip.anterior = S1
+    b.add(base, [each](KeyContext& c) {
+      if (auto set_name = c.read.choice(c.value(), pamCoefficientSetNames())) {
+        const PamCoefficients set = *pamCoefficientSet(*set_name);
+        each(c.state, [&](PamCoefficients& p) { p = set; });
+      }
+    });
+    // Single coefficients, bounded to a few times the published spread.
+    using Field = double PamCoefficients::*;
+    struct Coefficient {
+      const char* name;
+      Field field;
+      QuantitySpec spec;
+    };
+    const Coefficient coefficients[] = {
+        {"K0", &PamCoefficients::K0_N_per_m, q(kStiffness, "a stiffness", "N/mm", 1.0e3, 0.0, 100.0)},
+        {"K1", &PamCoefficients::K1_N_per_m_Pa,
+         q(kStiffnessPerPressure, "a stiffness per pressure", "N/mm/kPa", 1.0, 0.0, 1.0)},
+        {"B0i", &PamCoefficients::B0i_Ns_per_m, q(kDamping, "a damping", "N*s/mm", 1.0e3, 0.0, 100.0)},
+        {"B1i", &PamCoefficients::B1i_Ns_per_m_Pa,
+         q(kDampingPerPressure, "a damping per pressure", "N*s/mm/kPa", 1.0, -1.0, 1.0)},
+        {"B0d", &PamCoefficients::B0d_Ns_per_m, q(kDamping, "a damping", "N*s/mm", 1.0e3, 0.0, 100.0)},
+        {"B1d", &PamCoefficients::B1d_Ns_per_m_Pa,
+         q(kDampingPerPressure, "a damping per pressure", "N*s/mm/kPa", 1.0, -1.0, 1.0)},
+        {"F0", &PamCoefficients::F0_N, q(dim::kForce, "a force", "N", 1.0, -5000.0, 5000.0)},
+        {"F1", &PamCoefficients::F1_N_per_Pa,
+         q(kForcePerPressure, "a force per pressure", "N/kPa", 1.0e-3, 0.0, 100.0)},
+    };
+    for (const Coefficient& k : coefficients) {
+      const Field field = k.field;
+      b.quantity(base + "." + k.name, k.spec, [each, field](RunState& s, double v) {
+        each(s, [&](PamCoefficients& p) { p.*field = v; });
+      });
+    }
+  }
+}
+
+void exoskeletonKeys(Builder& b) {
+  b.add("exoskeleton.setup", [](KeyContext& c) {
+    if (auto v = c.read.choice(c.value(), {"bench", "worn"})) {
+      c.state.scenario.exoskeleton.setup = *v == "bench" ? Setup::Bench : Setup::Worn;
+    }
+  });
+  struct Link {
+    const char* name;
+    ExoLink Exoskeleton::*link;
+  };
+  for (const Link& l : {Link{"thigh_link", &Exoskeleton::thigh_link}, Link{"shank_link", &Exoskeleton::shank_link}}) {
+    const std::string base = std::string("exoskeleton.") + l.name;
+    const auto link = l.link;
+    b.quantity(base + ".mass", q(dim::kMass, "a mass", "kg", 1.0, 0.0, 50.0),
+               [link](RunState& s, double v) { (s.scenario.exoskeleton.*link).mass_kg = v; });
+    b.quantity(base + ".com_fraction", kFraction,
+               [link](RunState& s, double v) { (s.scenario.exoskeleton.*link).com_fraction = v; });
+    b.quantity(base + ".gyration_fraction", kFraction,
+               [link](RunState& s, double v) { (s.scenario.exoskeleton.*link).gyration_fraction = v; });
+  }
+
+  const std::string e = "exoskeleton";
+  b.jointQuantity(e, "pulley_radius", q(dim::kLength, "a length", "mm", 1.0e-3, 0.0, 200.0, true),
+                  [](RunState& s, Joint j, double v) { actuator(s, j).pulley_radius_m = v; });
+  b.jointQuantity(e, "initial_contraction", q(dim::kLength, "a length", "mm", 1.0e-3, 0.0, 300.0),
+                  [](RunState& s, Joint j, double v) { actuator(s, j).initial_contraction_m = v; }, {"y0"});
+  b.jointQuantity(e, "neutral_angle", q(dim::kAngle, "an angle", "deg", units::kDegToRad, -90.0, 90.0),
+                  [](RunState& s, Joint j, double v) { actuator(s, j).neutral_angle_rad = v; });
+  b.jointQuantity(e, "nominal_pressure", kPressure,
+                  [](RunState& s, Joint j, double v) { actuator(s, j).nominal_pressure_Pa = v; }, {"P0"});
+  b.jointQuantity(e, "rest_length", q(dim::kLength, "a length", "mm", 1.0e-3, 10.0, 2000.0),
+                  [](RunState& s, Joint j, double v) { actuator(s, j).rest_length_m = v; }, {"L0"});
+  b.jointQuantity(e, "passive_damping", q(kRotaryDamping, "a rotary damping", "N*m*s/rad", 1.0, 0.0, 100.0),
+                  [](RunState& s, Joint j, double v) { actuator(s, j).passive_damping_Nms_per_rad = v; });
+  for (const std::string& variant : kJointPrefixes) {
+    const std::vector<Joint> joints = jointsOf(variant);
+    b.add(e + "." + variant + "muscles_per_side", [joints](KeyContext& c) {
+      if (auto n = c.read.whole(c.value(), 1, 20)) {
+        for (Joint j : joints) actuator(c.state, j).muscles_per_side = static_cast<int>(*n);
+      }
+    });
+    muscleKeys(b, e + "." + variant, joints);
+  }
+  b.jointQuantity(e, "valve.time_constant", q(dim::kTime, "a time", "ms", 1.0e-3, 1.0, 2000.0),
+                  [](RunState& s, Joint j, double v) { actuator(s, j).valve.time_constant_s = v; }, {"valve.tau"});
+  b.jointQuantity(e, "valve.dead_time", q(dim::kTime, "a time", "ms", 1.0e-3, 0.0, 1000.0),
+                  [](RunState& s, Joint j, double v) { actuator(s, j).valve.dead_time_s = v; });
+  b.jointQuantity(e, "valve.min_pressure", kPressure,
+                  [](RunState& s, Joint j, double v) { actuator(s, j).valve.min_pressure_Pa = v; });
+  b.jointQuantity(e, "valve.max_pressure", kPressure,
+                  [](RunState& s, Joint j, double v) { actuator(s, j).valve.max_pressure_Pa = v; });
+}
+
+// --- gait ---
+// Profiles built into the program (gait_data/); a file is given with gait.file.
+const std::vector<std::string>& builtinProfiles() {
+  static const std::vector<std::string> names = {"opensim_subject01"};
+  return names;
+}
+
+void gaitKeys(Builder& b) {
+  b.add("gait.profile", [](KeyContext& c) {
+    if (auto v = c.read.choice(c.value(), builtinProfiles())) {
+      c.state.scenario.gait.profile = *v;
+      c.state.scenario.gait.profile_file.clear();
+    }
+  });
+  b.addInSlot("gait.file", "gait.profile", [](KeyContext& c) {
+    auto v = c.read.text(c.value());
+    if (!v) return;
+    if (v->empty()) {
+      c.read.error(c.value().location, "'" + c.read.key() + "' needs a file name");
+      return;
+    }
+    const std::filesystem::path resolved = (c.assignment.directory / *v).lexically_normal();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(resolved, ec)) {
+      c.read.error(c.value().location, "gait file \"" + *v + "\" not found (looked for '" +
+                                           resolved.generic_string() + "')");
+      return;
+    }
+    c.state.scenario.gait.profile = *v;
+    c.state.scenario.gait.profile_file = resolved.string();
+  });
+  b.add("gait.hip_column", [](KeyContext& c) {
+    if (auto v = c.read.text(c.value())) c.state.scenario.gait.hip_column = *v;
+  });
+  b.add("gait.knee_column", [](KeyContext& c) {
+    if (auto v = c.read.text(c.value())) c.state.scenario.gait.knee_column = *v;
+  });
+  b.quantity("gait.frequency", q(dim::kFrequency, "a frequency", "Hz", 1.0, 0.05, 2.0),
+             [](RunState& s, double v) { s.scenario.gait.frequency_Hz = v; });
+  b.add("gait.cycles", [](KeyContext& c) {
+    if (auto v = c.read.quantity(c.value(), q(dim::kNone, "a number of cycles", "", 1.0, 0.0, 10000.0, true))) {
+      c.state.scenario.gait.cycles = *v;
+    }
+  }, {"simulation.cycles"});
+  for (Joint j : kJoints) {
+    b.add(std::string("gait.") + name(j) + ".range", [j](KeyContext& c) {
+      if (auto r = c.read.range(c.value(), kJointAngle)) c.state.scenario.gait.range[j] = {r->first, r->second};
+    });
+  }
+}
+
+// --- load ---
+// A force of the load: a quantity or `rated` (SPEC section 6, from the subject).
+std::optional<double> loadForce(KeyContext& c, const Value& v, bool& rated) {
+  if (v.kind == ValueKind::Word && v.text == "rated") {
+    rated = true;
+    return 0.0;
+  }
+  rated = false;
+  return c.read.quantity(v, kForce);
+}
+
+void setConstant(KeyContext& c, const Value& v) {
+  bool rated = false;
+  if (auto f = loadForce(c, v, rated)) {
+    LoadProfile& load = c.state.scenario.load;
+    load.kind = LoadKind::Constant;
+    load.constant_N = *f;
+    c.state.constant_rated = rated;
+  }
+}
+
+void setRamp(KeyContext& c, const Value& v) {
+  if (v.kind != ValueKind::Ramp) {
+    c.read.error(v.location, "expected a ramp 'FROM -> TO over DURATION' for '" + c.read.key() + "', e.g. 0 N -> "
+                             "75.44 N over 15 s; got " + describe(v));
+    return;
+  }
+  bool from_rated = false;
+  bool to_rated = false;
+  const auto from = loadForce(c, v.items[0], from_rated);
+  const auto to = loadForce(c, v.items[1], to_rated);
+  const auto over = c.read.quantity(v.items[2], q(dim::kTime, "a duration", "s", 1.0, 0.0, 36000.0, true));
+  if (!from || !to || !over) return;
+  LoadProfile& load = c.state.scenario.load;
+  load.kind = LoadKind::Ramp;
+  load.ramp_from_N = *from;
+  load.ramp_to_N = *to;
+  load.ramp_duration_s = *over;
+  c.state.ramp_from_rated = from_rated;
+  c.state.ramp_to_rated = to_rated;
+}
+
+void setSteps(KeyContext& c, const Value& v) {
+  if (v.kind != ValueKind::List || v.items.empty()) {
+    c.read.error(v.location, "expected a list of steps 'FORCE at TIME' for '" + c.read.key() +
+                                 "', e.g. [10 N at 0 s, 20 N at 30 s]; got " + describe(v));
+    return;
+  }
+  std::vector<LoadStep> steps;
+  std::vector<bool> rated_flags;
+  bool ok = true;
+  for (const Value& item : v.items) {
+    if (item.kind != ValueKind::Step) {
+      c.read.error(item.location, "expected a step 'FORCE at TIME', e.g. 20 N at 30 s; got " + describe(item));
+      ok = false;
+      continue;
+    }
+    bool rated = false;
+    const auto force = loadForce(c, item.items[0], rated);
+    const auto time = c.read.quantity(item.items[1], kLoadTime);
+    if (!force || !time) {
+      ok = false;
+      continue;
+    }
+    if (!steps.empty() && *time <= steps.back().start_time_s) {
+      c.read.error(item.items[1].location, "steps must be in time order: " + item.items[1].source +
+                                               " is not after the step before it");
+      ok = false;
+      continue;
+    }
+    steps.push_back({*time, *force});
+    rated_flags.push_back(rated);
+  }
+  if (!ok) return;
+  LoadProfile& load = c.state.scenario.load;
+  load.kind = LoadKind::Steps;
+  load.steps = steps;
+  c.state.step_rated = rated_flags;
+}
+
+void loadKeys(Builder& b) {
+  const std::string slot = "load.profile";
+  // load = none | FORCE | FROM -> TO over T | [steps]
+  b.addInSlot("load", slot, [](KeyContext& c) {
+    const Value& v = c.value();
+    if (v.kind == ValueKind::Word && v.text == "none") {
+      c.state.scenario.load.kind = LoadKind::None;
+    } else if (v.kind == ValueKind::Ramp) {
+      setRamp(c, v);
+    } else if (v.kind == ValueKind::List) {
+      setSteps(c, v);
+    } else if (v.kind == ValueKind::Number || (v.kind == ValueKind::Word && v.text == "rated")) {
+      setConstant(c, v);
+    } else {
+      c.read.error(v.location, "expected none, a force, a ramp (0 N -> 75 N over 15 s) or a list of steps for "
+                               "'load', got " + describe(v));
+    }
+  });
+  b.addInSlot("load.constant", slot, [](KeyContext& c) { setConstant(c, c.value()); });
+  b.addInSlot("load.ramp", slot, [](KeyContext& c) { setRamp(c, c.value()); });
+  b.addInSlot("load.steps", slot, [](KeyContext& c) { setSteps(c, c.value()); });
+  b.add("load.at", [](KeyContext& c) {
+    const Value& v = c.value();
+    if (v.kind == ValueKind::Word) {
+      if (v.text == "shank.ankle") {
+        c.state.scenario.load.distance_from_knee_m = -1.0;
+      } else {
+        c.read.error(v.location, "'" + v.text + "' is not a place on the shank: write shank.ankle or a distance "
+                                 "from the knee, e.g. 30 cm");
+      }
+      return;
+    }
+    if (auto d = c.read.quantity(v, q(dim::kLength, "a distance from the knee", "cm", 1.0e-2, 0.0, 100.0))) {
+      c.state.scenario.load.distance_from_knee_m = *d;
+    }
+  });
+}
+
+// --- controller ---
+void controllerKeys(Builder& b) {
+  KeyApply kind = [](KeyContext& c) {
+    if (auto v = c.read.choice(c.value(), {"bsmc", "smc", "pid"})) {
+      c.state.scenario.controller.kind = *v == "bsmc" ? ControllerKind::Bsmc
+                                         : *v == "smc" ? ControllerKind::Smc
+                                                       : ControllerKind::Pid;
+    }
+  };
+  b.addInSlot("controller", "controller.kind", kind);
+  b.addInSlot("controller.kind", "controller.kind", kind);
+  b.add("controller.zeta", [](KeyContext& c) {
+    if (auto v = c.read.choice(c.value(), {"tde", "model", "none"})) {
+      c.state.scenario.controller.zeta = *v == "tde"     ? ZetaEstimator::TimeDelay
+                                         : *v == "model" ? ZetaEstimator::Model
+                                                         : ZetaEstimator::None;
+    }
+  });
+  using Gain = double ControllerGains::*;
+  struct Plain {
+    const char* name;
+    Gain gain;
+    QuantitySpec spec;
+  };
+  // SPEC section 9: the gains act on angles in rad and are written as plain
+  // numbers in those SI units.
+  const Plain plain[] = {
+      {"c1", &ControllerGains::c1, q(dim::kNone, "a plain number", "", 1.0, 0.0, 2.0, true)},
+      {"c2", &ControllerGains::c2, q(dim::kNone, "a plain number", "", 1.0, 0.0, 2.0, true)},
+      {"rho", &ControllerGains::rho, kPlainGain},
+      {"alpha", &ControllerGains::alpha, kPlainGain},
+      {"beta", &ControllerGains::beta, kPlainGain},
+      {"gamma", &ControllerGains::gamma, kPlainGain},
+      {"k_s", &ControllerGains::k_s, kPlainGain},
+      {"phi", &ControllerGains::phi, kPlainGain},
+      {"input_gain_scale", &ControllerGains::input_gain_scale,
+       q(dim::kNone, "a plain number", "", 1.0, 0.01, 100.0)},
+      {"kp", &ControllerGains::kp_Pa_per_rad, q(kPressurePerAngle, "a pressure per angle", "kPa/rad", 1.0e3, 0.0, 1.0e6)},
+      {"ki", &ControllerGains::ki_Pa_per_rad_s,
+       q(kPressurePerAngleTime, "a pressure per angle and time", "kPa/rad/s", 1.0e3, 0.0, 1.0e6)},
+      {"kd", &ControllerGains::kd_Pa_s_per_rad,
+       q(kPressureTimePerAngle, "a pressure time per angle", "kPa*s/rad", 1.0e3, 0.0, 1.0e6)},
+  };
+  for (const Plain& p : plain) {
+    const Gain gain = p.gain;
+    b.jointQuantity("controller", p.name, p.spec, [gain](RunState& s, Joint j, double v) { gains(s, j).*gain = v; });
+  }
+}
+
+// --- sensor, simulation, reference, output ---
+void sensorKeys(Builder& b) {
+  const QuantitySpec small_angle = q(dim::kAngle, "an angle", "deg", units::kDegToRad, 0.0, 10.0);
+  b.quantity("sensor.noise", small_angle, [](RunState& s, double v) { s.scenario.sensor.noise_std_rad = v; });
+  b.quantity("sensor.quantisation", small_angle,
+             [](RunState& s, double v) { s.scenario.sensor.quantisation_rad = v; }, {"sensor.resolution"});
+  b.quantity("sensor.filter_cutoff", q(dim::kFrequency, "a frequency", "Hz", 1.0, 0.0, 10000.0),
+             [](RunState& s, double v) { s.scenario.sensor.filter_cutoff_Hz = v; });
+  b.add("sensor.seed", [](KeyContext& c) {
+    if (auto v = c.read.whole(c.value(), 0, 4294967295LL)) c.state.scenario.sensor.noise_seed = static_cast<std::uint64_t>(*v);
+  });
+}
+
+void simulationKeys(Builder& b) {
+  b.quantity("simulation.sample_time", q(dim::kTime, "a time", "ms", 1.0e-3, 0.1, 100.0),
+             [](RunState& s, double v) { s.scenario.simulation.sample_time_s = v; }, {"simulation.Ts"});
+  b.quantity("simulation.duration", q(dim::kTime, "a time", "s", 1.0, 0.0, 36000.0, true),
+             [](RunState& s, double v) { s.scenario.simulation.duration_s = v; });
+  b.quantity("simulation.accuracy", q(dim::kNone, "a plain number", "", 1.0, 1.0e-12, 0.1),
+             [](RunState& s, double v) { s.scenario.simulation.accuracy = v; });
+  b.add("simulation.integrator", [](KeyContext& c) {
+    const std::vector<std::string> names = {"rk_merson", "rk3", "semi_explicit_euler2", "verlet"};
+    if (auto v = c.read.choice(c.value(), names)) {
+      const IntegratorKind kinds[] = {IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKutta3,
+                                      IntegratorKind::SemiExplicitEuler2, IntegratorKind::Verlet};
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        if (names[i] == *v) c.state.scenario.simulation.integrator = kinds[i];
+      }
+    }
+  });
+  b.add("simulation.metrics_window", [](KeyContext& c) {
+    if (auto r = c.read.range(c.value(), kLoadTime)) {
+      c.state.scenario.simulation.metrics_start_s = r->first;
+      c.state.scenario.simulation.metrics_end_s = r->second;
+    }
+  });
+  b.quantity("simulation.divergence_limit", q(dim::kAngle, "an angle", "deg", units::kDegToRad, 1.0, 720.0),
+             [](RunState& s, double v) { s.scenario.simulation.divergence_limit_rad = v; });
+}
+
+void referenceKeys(Builder& b) {
+  b.add("reference.source", [](KeyContext& c) {
+    if (auto v = c.read.choice(c.value(), {"fitted", "analytic"})) {
+      c.state.scenario.reference.source = *v == "fitted" ? ReferenceSource::Fitted : ReferenceSource::Analytic;
+    }
+  });
+  b.add("reference.harmonics", [](KeyContext& c) {
+    if (auto v = c.read.whole(c.value(), 1, 50)) c.state.scenario.reference.harmonics = static_cast<int>(*v);
+  });
+  b.add("reference.collocation_points", [](KeyContext& c) {
+    if (auto v = c.read.whole(c.value(), 10, 20000)) {
+      c.state.scenario.reference.collocation_points = static_cast<int>(*v);
+    }
+  });
+  b.quantity("reference.smoothness", q(dim::kNone, "a plain number", "", 1.0, 0.0, 1.0e6),
+             [](RunState& s, double v) { s.scenario.reference.smoothness_weight = v; });
+  b.jointQuantity("reference", "max_velocity",
+                  q(kAngularVelocity, "an angular velocity", "deg/s", units::kDegToRad, 0.0, 10000.0, true),
+                  [](RunState& s, Joint j, double v) { s.scenario.reference.max_velocity_rad_s[j] = v; });
+  b.jointQuantity("reference", "max_acceleration",
+                  q(kAngularAcceleration, "an angular acceleration", "deg/s^2", units::kDegToRad, 0.0, 1.0e6, true),
+                  [](RunState& s, Joint j, double v) { s.scenario.reference.max_acceleration_rad_s2[j] = v; });
+  b.quantity("reference.torque_fraction_limit", q(dim::kNone, "a fraction", "", 1.0, 0.0, 1.0, true),
+             [](RunState& s, double v) { s.scenario.reference.torque_fraction_limit = v; });
+  b.add("reference.feasibility", [](KeyContext& c) {
+    if (auto v = c.read.choice(c.value(), {"strict", "relax"})) {
+      c.state.scenario.reference.feasibility = *v == "strict" ? FeasibilityMode::Strict : FeasibilityMode::Relax;
+    }
+  });
+}
+
+void outputKeys(Builder& b) {
+  b.add("output.directory", [](KeyContext& c) {
+    if (auto v = c.read.text(c.value())) c.state.scenario.output.directory = *v;
+  });
+  struct Flag {
+    const char* name;
+    bool OutputSettings::*field;
+  };
+  const Flag flags[] = {{"timeseries", &OutputSettings::timeseries}, {"metrics", &OutputSettings::metrics},
+                        {"reference", &OutputSettings::reference},   {"motion", &OutputSettings::motion},
+                        {"plots", &OutputSettings::plots},           {"report", &OutputSettings::report},
+                        {"frames", &OutputSettings::frames}};
+  for (const Flag& f : flags) {
+    const auto field = f.field;
+    b.add(std::string("output.") + f.name, [field](KeyContext& c) {
+      if (auto v = c.read.flag(c.value())) c.state.scenario.output.*field = *v;
+    });
+  }
+  b.add("output.frame_width", [](KeyContext& c) {
+    if (auto v = c.read.whole(c.value(), 16, 8192)) c.state.scenario.output.frame_width_px = static_cast<int>(*v);
+  });
+  b.add("output.frame_height", [](KeyContext& c) {
+    if (auto v = c.read.whole(c.value(), 16, 8192)) c.state.scenario.output.frame_height_px = static_cast<int>(*v);
+  });
+  b.quantity("output.frame_rate", q(dim::kFrequency, "a frequency", "Hz", 1.0, 1.0, 240.0),
+             [](RunState& s, double v) { s.scenario.output.frame_rate_Hz = v; });
+}
+
+}  // namespace
+
+const KeyTable& KeyTable::instance() {
+  static const KeyTable table = [] {
+    KeyTable t;
+    Builder b(t);
+    subjectKeys(b);
+    exoskeletonKeys(b);
+    gaitKeys(b);
+    loadKeys(b);
+    controllerKeys(b);
+    sensorKeys(b);
+    simulationKeys(b);
+    referenceKeys(b);
+    outputKeys(b);
+    return t;
+  }();
+  return table;
+}
+
+}  // namespace rehab::dsl

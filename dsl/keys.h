@@ -1,0 +1,53 @@
+#pragma once
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dsl/document.h"
+#include "dsl/run_state.h"
+#include "dsl/value_reader.h"
+
+namespace rehab::dsl {
+
+struct KeyContext {
+  RunState& state;
+  ValueReader& read;
+  const Assignment& assignment;
+  const Value& value() const { return assignment.value; }
+};
+
+using KeyApply = std::function<void(KeyContext&)>;
+
+// One key of the language. Keys that set the same thing (aliases such as
+// `y0` for `initial_contraction`, or `load.ramp` and `load.constant`, which
+// both choose the load profile) share a slot: setting a slot twice in one
+// scope is a duplicate.
+struct KeySpec {
+  std::string key;  // full dotted key, e.g. "exoskeleton.hip.pulley_radius"
+  std::string slot;
+  KeyApply apply;   // reads the value, reports its mistakes, sets the state
+};
+
+// Every key the language knows; documented in dsl/KEYS.md.
+class KeyTable {
+ public:
+  static const KeyTable& instance();
+
+  const KeySpec* find(const std::string& key) const;
+  // Whether some key lies under `prefix` ("gait", "exoskeleton.hip").
+  bool isSection(const std::string& prefix) const;
+  // The names directly under `prefix` ("" = the top): for suggestions.
+  std::vector<std::string> children(const std::string& prefix) const;
+  const std::vector<KeySpec>& all() const { return keys_; }
+
+  void add(std::string key, std::string slot, KeyApply apply);
+
+ private:
+  std::vector<KeySpec> keys_;
+  std::map<std::string, std::size_t> index_;
+  std::map<std::string, std::set<std::string>> children_;
+};
+
+}  // namespace rehab::dsl

@@ -1,0 +1,432 @@
+#include "dsl/parser.h"
+
+#include <cmath>
+
+#include "dsl/lexer.h"
+#include "dsl/units.h"
+
+namespace rehab::dsl {
+
+std::string KeyPath::text() const {
+  std::string out;
+  for (const std::string& part : parts) {
+    if (!out.empty()) out += '.';
+    out += part;
+  }
+  return out;
+}
+
+namespace {
+
+// Thrown inside the parser only, to leave the item in error (panic mode);
+// caught by the item loop, which then skips to a place where parsing can go on.
+struct SyntaxError {};
+
+// Deeper nesting than this is certainly a mistake, and the limit keeps the
+// recursive descent's stack small whatever the input.
+constexpr int kMaxDepth = 64;
+
+bool isKeyword(const std::string& word) {
+  return word == "include" || word == "scenario" || word == "sweep" || word == "protocol" || word == "session";
+}
+
+// Names that start a section: an identifier with one of these names after a
+// number is never taken for its unit.
+bool isSectionName(const std::string& word) {
+  static const char* const names[] = {"subject", "exoskeleton", "gait",   "load",      "controller",
+                                      "sensor",  "simulation",  "output", "reference"};
+  for (const char* n : names) {
+    if (word == n) return true;
+  }
+  return isKeyword(word);
+}
+
+class Parser {
+ public:
+  Parser(const std::string& text, const std::string& file, Diagnostics& d, int line_offset)
+      : text_(text), file_(file), diagnostics_(d) {
+    tokens_ = lex(text, file, d);
+    for (Token& t : tokens_) t.line += line_offset;
+  }
+
+  FileSyntax parseFile() {
+    FileSyntax syntax;
+    syntax.file = file_;
+    parseItems(syntax.items, nullptr);
+    return syntax;
+  }
+
+  bool parseOverride(KeyPath& path, Value& value) {
+    try {
+      path = parsePath();
+      expect(TokenKind::Equals, "after the key (write key=value)");
+      value = parseValue(false);
+      if (!at(TokenKind::End)) fail(peek(), "unexpected " + what(peek()) + " after the value");
+      return true;
+    } catch (const SyntaxError&) {
+      return false;
+    }
+  }
+
+ private:
+  // --- tokens ---
+  const Token& peek(std::size_t ahead = 0) const {
+    const std::size_t i = pos_ + ahead;
+    return i < tokens_.size() ? tokens_[i] : tokens_.back();
+  }
+  bool at(TokenKind kind) const { return peek().kind == kind; }
+  bool atWord(const char* word) const { return at(TokenKind::Identifier) && peek().text == word; }
+  const Token& take() {
+    const Token& t = peek();
+    if (pos_ < tokens_.size() - 1) ++pos_;
+    previous_end_ = t.end;
+    return t;
+  }
+  SourceLocation where(const Token& t) const { return {file_, t.line, t.column}; }
+
+  std::string what(const Token& t) const {
+    switch (t.kind) {
+      case TokenKind::Identifier: return "'" + t.text + "'";
+      case TokenKind::Number: return "number " + t.text;
+      case TokenKind::String: return "string \"" + t.text + "\"";
+      default: return describe(t.kind);
+    }
+  }
+
+  [[noreturn]] void fail(const Token& t, const std::string& message) {
+    diagnostics_.error(where(t), message);
+    throw SyntaxError{};
+  }
+
+  const Token& expect(TokenKind kind, const std::string& context) {
+    if (!at(kind)) fail(peek(), std::string("expected ") + describe(kind) + " " + context + ", got " + what(peek()));
+    return take();
+  }
+
+  struct DepthGuard {
+    Parser& p;
+    explicit DepthGuard(Parser& parser, const Token& t) : p(parser) {
+      if (++p.depth_ > kMaxDepth) {
+        --p.depth_;
+        p.fail(t, "nesting is too deep (more than " + std::to_string(kMaxDepth) + " levels)");
+      }
+    }
+    ~DepthGuard() { --p.depth_; }
+  };
+
+  // Skips to a token where an item can start: an identifier at the start of
+  // a line, or the '}' that closes the enclosing block (left in place).
+  void synchronize() {
+    int depth = 0;
+    bool moved = false;
+    while (!at(TokenKind::End)) {
+      const Token& t = peek();
+      if (depth == 0 && t.kind == TokenKind::RBrace) return;
+      if (depth == 0 && moved && t.line_start && t.kind == TokenKind::Identifier) return;
+      if (t.kind == TokenKind::LBrace) ++depth;
+      if (t.kind == TokenKind::RBrace) --depth;
+      take();
+      moved = true;
+    }
+  }
+
+  // --- items ---
+  // Items up to the closing '}' of `open` (consumed), or to the end of the
+  // file at the top level (open == nullptr).
+  void parseItems(std::vector<Item>& out, const Token* open) {
+    while (true) {
+      if (at(TokenKind::End)) {
+        if (open) diagnostics_.error(where(*open), "this '{' is never closed: add a matching '}'");
+        return;
+      }
+      if (at(TokenKind::RBrace)) {
+        if (open) {
+          take();
+          return;
+        }
+        diagnostics_.error(where(peek()), "unmatched '}'");
+        take();
+        continue;
+      }
+      const std::size_t before = pos_;
+      try {
+        out.push_back(parseItem());
+      } catch (const SyntaxError&) {
+        synchronize();
+        if (pos_ == before && !at(TokenKind::RBrace) && !at(TokenKind::End)) take();
+      }
+    }
+  }
+
+  Item parseItem() {
+    const Token& first = peek();
+    if (first.kind != TokenKind::Identifier) {
+      fail(first, "expected a key, a section or 'include', got " + what(first));
+    }
+    const TokenKind next = peek(1).kind;
+    if (isKeyword(first.text) && next != TokenKind::Equals && next != TokenKind::Dot) {
+      if (first.text == "include") return parseInclude();
+      if (first.text == "sweep") return parseSweep();
+      return parseBlock(first.text == "scenario"   ? ItemKind::Scenario
+                        : first.text == "protocol" ? ItemKind::Protocol
+                                                   : ItemKind::Session);
+    }
+    Item item;
+    item.location = where(first);
+    item.path = parsePath();
+    if (at(TokenKind::Equals)) {
+      take();
+      item.kind = ItemKind::Entry;
+      item.value = parseValue(false);
+      return item;
+    }
+    if ((at(TokenKind::Identifier) || at(TokenKind::String)) && peek(1).kind == TokenKind::LBrace) {
+      item.has_label = true;
+      item.label_location = where(peek());
+      item.label = take().text;
+    }
+    if (at(TokenKind::LBrace)) {
+      item.kind = ItemKind::Section;
+      parseBody(item);
+      return item;
+    }
+    fail(peek(), "expected '=' or '{' after '" + item.path.text() + "', got " + what(peek()));
+  }
+
+  void parseBody(Item& item) {
+    const Token& open = peek();
+    DepthGuard guard(*this, open);
+    take();
+    parseItems(item.items, &open);
+  }
+
+  Item parseInclude() {
+    Item item;
+    item.kind = ItemKind::Include;
+    item.location = where(take());
+    if (!at(TokenKind::String)) fail(peek(), "expected the file to include in quotes, e.g. include \"subject.rehab\"");
+    item.label_location = where(peek());
+    item.label = take().text;
+    item.has_label = true;
+    return item;
+  }
+
+  Item parseSweep() {
+    Item item;
+    item.kind = ItemKind::Sweep;
+    item.location = where(take());
+    if (!at(TokenKind::Identifier)) fail(peek(), "expected the key to sweep after 'sweep', got " + what(peek()));
+    item.path = parsePath();
+    expect(TokenKind::Equals, "after the swept key");
+    if (!at(TokenKind::LBracket)) fail(peek(), "expected a list of values '[..]' to sweep over, got " + what(peek()));
+    item.value = parseValue(false);
+    return item;
+  }
+
+  // scenario / protocol / session: keyword ["name"] { items }
+  Item parseBlock(ItemKind kind) {
+    Item item;
+    item.kind = kind;
+    const Token& keyword = take();
+    item.location = where(keyword);
+    if (at(TokenKind::String)) {
+      item.has_label = true;
+      item.label_location = where(peek());
+      item.label = take().text;
+    } else if (at(TokenKind::Identifier)) {
+      fail(peek(), "the name of a " + keyword.text + " goes in quotes: " + keyword.text + " \"" + peek().text + "\"");
+    }
+    if (!at(TokenKind::LBrace)) fail(peek(), "expected '{' to open the " + keyword.text + ", got " + what(peek()));
+    parseBody(item);
+    return item;
+  }
+
+  KeyPath parsePath() {
+    KeyPath path;
+    while (true) {
+      if (!at(TokenKind::Identifier)) fail(peek(), "expected a key name, got " + what(peek()));
+      path.locations.push_back(where(peek()));
+      path.parts.push_back(take().text);
+      if (!at(TokenKind::Dot)) break;
+      take();
+    }
+    return path;
+  }
+
+  // --- values ---
+  Value parseValue(bool allow_label) {
+    DepthGuard guard(*this, peek());
+    Value label_holder;
+    bool has_label = false;
+    if (allow_label && at(TokenKind::String) && peek(1).kind == TokenKind::Colon) {
+      has_label = true;
+      label_holder.label_location = where(peek());
+      label_holder.label = take().text;
+      take();  // ':'
+    }
+    const std::size_t start = peek().offset;
+    Value value = parseSimple();
+    if (at(TokenKind::DotDot)) {
+      value = compound(ValueKind::Range, std::move(value));
+      take();
+      value.items.push_back(parseSimple());
+    } else if (at(TokenKind::Arrow)) {
+      value = compound(ValueKind::Ramp, std::move(value));
+      take();
+      value.items.push_back(parseSimple());
+      if (!atWord("over")) fail(peek(), "expected 'over' and a duration after the ramp's end, e.g. 0 N -> 75 N over 15 s");
+      take();
+      value.items.push_back(parseSimple());
+    } else if (atWord("at") && peek(1).kind != TokenKind::Equals) {
+      value = compound(ValueKind::Step, std::move(value));
+      take();
+      value.items.push_back(parseSimple());
+    }
+    value.source = text_.substr(start, previous_end_ - start);
+    if (has_label) {
+      value.has_label = true;
+      value.label = label_holder.label;
+      value.label_location = label_holder.label_location;
+    }
+    return value;
+  }
+
+  static Value compound(ValueKind kind, Value first) {
+    Value v;
+    v.kind = kind;
+    v.location = first.location;
+    v.items.push_back(std::move(first));
+    return v;
+  }
+
+  Value parseSimple() {
+    Value v;
+    const Token& t = peek();
+    v.location = where(t);
+    const std::size_t start = t.offset;
+    switch (t.kind) {
+      case TokenKind::Minus: {
+        take();
+        if (!at(TokenKind::Number)) fail(peek(), "expected a number after '-', got " + what(peek()));
+        v.kind = ValueKind::Number;
+        v.number = -take().number;
+        parseUnit(v.unit);
+        break;
+      }
+      case TokenKind::Number:
+        v.kind = ValueKind::Number;
+        v.number = take().number;
+        parseUnit(v.unit);
+        break;
+      case TokenKind::Identifier:
+        v.kind = ValueKind::Word;
+        v.text = take().text;
+        while (at(TokenKind::Dot) && peek(1).kind == TokenKind::Identifier) {
+          take();
+          v.text += "." + take().text;
+        }
+        break;
+      case TokenKind::String:
+        v.kind = ValueKind::String;
+        v.text = take().text;
+        break;
+      case TokenKind::LBracket: {
+        v.kind = ValueKind::List;
+        take();
+        while (!at(TokenKind::RBracket)) {
+          v.items.push_back(parseValue(true));
+          if (at(TokenKind::Comma)) {
+            take();
+            continue;
+          }
+          if (!at(TokenKind::RBracket)) fail(peek(), "expected ',' or ']' in the list, got " + what(peek()));
+        }
+        take();
+        break;
+      }
+      default:
+        fail(t, "expected a value, got " + what(t));
+    }
+    v.source = text_.substr(start, previous_end_ - start);
+    return v;
+  }
+
+  // After a number: is the next token its unit? A known unit symbol always
+  // is; another name on the same line is too (a misspelt unit), unless it
+  // starts the next entry or section.
+  bool unitFollows() const {
+    if (at(TokenKind::Percent)) return true;
+    const Token& t = peek();
+    if (t.kind != TokenKind::Identifier || t.line_start) return false;
+    if (t.text == "at" || t.text == "over") return false;
+    if (unitSymbol(t.text)) return true;
+    const TokenKind next = peek(1).kind;
+    if (next == TokenKind::Equals || next == TokenKind::Dot || next == TokenKind::LBrace ||
+        next == TokenKind::String || next == TokenKind::Identifier) {
+      return false;
+    }
+    return !isSectionName(t.text);
+  }
+
+  void parseUnit(UnitExpression& unit) {
+    if (!unitFollows()) return;
+    const std::size_t start = peek().offset;
+    unit.location = where(peek());
+    if (at(TokenKind::Percent)) {
+      unit.factors.push_back({"%", 1, where(take())});
+    } else {
+      int sign = 1;
+      while (true) {
+        if (!at(TokenKind::Identifier)) fail(peek(), "expected a unit after '/' or '*', got " + what(peek()));
+        UnitFactor f;
+        f.location = where(peek());
+        f.symbol = take().text;
+        f.power = sign;
+        if (at(TokenKind::Caret)) {
+          take();
+          int exponent_sign = 1;
+          if (at(TokenKind::Minus)) {
+            take();
+            exponent_sign = -1;
+          }
+          const Token& e = peek();
+          if (e.kind != TokenKind::Number || e.number != std::floor(e.number) || e.number < 1 || e.number > 4) {
+            fail(e, "expected a whole power 1..4 after '^', got " + what(e));
+          }
+          f.power *= exponent_sign * static_cast<int>(take().number);
+        }
+        unit.factors.push_back(f);
+        if (at(TokenKind::Slash)) {
+          sign = -1;
+        } else if (at(TokenKind::Star)) {
+          sign = 1;
+        } else {
+          break;
+        }
+        take();
+      }
+    }
+    unit.text = text_.substr(start, previous_end_ - start);
+  }
+
+  const std::string& text_;
+  const std::string& file_;
+  Diagnostics& diagnostics_;
+  std::vector<Token> tokens_;
+  std::size_t pos_ = 0;
+  std::size_t previous_end_ = 0;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+FileSyntax parseFile(const std::string& text, const std::string& file, Diagnostics& diagnostics) {
+  return Parser(text, file, diagnostics, 0).parseFile();
+}
+
+bool parseOverride(const std::string& text, const std::string& file, int line, Diagnostics& diagnostics,
+                   KeyPath& path, Value& value) {
+  return Parser(text, file, diagnostics, line - 1).parseOverride(path, value);
+}
+
+}  // namespace rehab::dsl

@@ -1,0 +1,37 @@
+#pragma once
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "dsl/diagnostic.h"
+#include "engine/model/scenario.h"
+
+namespace rehab::dsl {
+
+// Range of motion of a healthy adult, in the project's sign convention (SPEC
+// section 1): hip extension 30 deg .. flexion 120 deg; knee flexion 135 deg
+// (negative here) .. full extension 0 deg. Source: American Academy of
+// Orthopaedic Surgeons, Joint Motion: Method of Measuring and Recording (1965),
+// the normal values also tabulated by Norkin & White, Measurement of Joint
+// Motion. A reference outside it draws a warning; `subject.hip.rom` and
+// `subject.knee.rom` narrow it for a patient.
+PerJoint<AngleRange> defaultRangeOfMotion();
+
+// A scenario while its settings are applied, plus what the language knows
+// that the engine's Scenario does not carry.
+struct RunState {
+  Scenario scenario;
+  PerJoint<AngleRange> range_of_motion = defaultRangeOfMotion();
+  // Forces written as `rated`, filled in from the subject once all is set.
+  bool constant_rated = false;
+  bool ramp_from_rated = false;
+  bool ramp_to_rated = false;
+  std::vector<bool> step_rated;
+  // Where each setting (by slot) was last set: cross-checks point there.
+  std::map<std::string, SourceLocation> set_at;
+  // First place of each (scope, slot): a second one in the same scope is a duplicate.
+  std::map<std::pair<int, std::string>, SourceLocation> seen;
+};
+
+}  // namespace rehab::dsl
