@@ -21,6 +21,14 @@ option(REHABSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(REHABSIM_BENCHMARKS "Build the benchmarks in bench/" ON)
 option(REHABSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 
+# Debian's libsimbody is built without NDEBUG, and Simbody's State has
+# members that exist only when NDEBUG is undefined: code that includes its
+# headers with NDEBUG set gets a different object layout and crashes. So no
+# build type of this project defines NDEBUG.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+set(CMAKE_C_FLAGS_RELEASE "-O2")
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g")
 add_compile_options(-Wall -Wextra)
 if(REHABSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
