@@ -1,0 +1,310 @@
+// Saturation, the time-delay estimate, the boundary layer, the PID's
+// anti-windup, the factory, reset and determinism.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <stdexcept>
+
+#include "engine/control/bsmc_controller.h"
+#include "engine/control/pid_controller.h"
+#include "engine/control/smc_controller.h"
+#include "engine/control/switching.h"
+#include "engine/control/zeta_estimator.h"
+#include "tests/control/nominal_loop.h"
+
+namespace rehab {
+namespace {
+
+ControlInput typicalInput() {
+  ControlInput in;
+  in.sample_time_s = 0.005;
+  in.angle_rad = 0.2;
+  in.velocity_rad_s = 0.1;
+  in.reference_now = {0.21, 0.3, -1.0};
+  in.reference_next = {0.2115, 0.295, -1.0};
+  in.reference_after_next = {0.2130, 0.29, -1.0};
+  in.lambda_nominal = 0.005;
+  in.command_min_Pa = -300e3;
+  in.command_max_Pa = 300e3;
+  return in;
+}
+
+TEST(Switching, SignAndBoundaryLayer) {
+  EXPECT_EQ(signum(2.0), 1.0);
+  EXPECT_EQ(signum(-1e-300), -1.0);
+  EXPECT_EQ(signum(0.0), 0.0);
+  EXPECT_EQ(switching(-0.3, 0.0), -1.0);
+  EXPECT_DOUBLE_EQ(switching(0.1, 0.4), 0.25);
+  EXPECT_EQ(switching(-5.0, 0.4), -1.0);
+  EXPECT_EQ(saturate(7.0, -1.0, 2.0), 2.0);
+  EXPECT_EQ(saturate(-7.0, -1.0, 2.0), -1.0);
+}
+
+TEST(ZetaHat, TimeDelayModelAndNone) {
+  ControlInput in = typicalInput();
+  in.previous_acceleration_rad_s2 = 3.0;
+  in.zeta_model_rad_s2 = -7.0;
+  ZetaHat tde(ZetaEstimator::TimeDelay);
+  EXPECT_EQ(tde.estimate_rad_s2(in, 0.01), 3.0);  // u(-1) = 0
+  tde.applied(200.0);
+  EXPECT_DOUBLE_EQ(tde.estimate_rad_s2(in, 0.01), 3.0 - 0.01 * 200.0);
+  tde.reset();
+  EXPECT_EQ(tde.estimate_rad_s2(in, 0.01), 3.0);
+  EXPECT_EQ(ZetaHat(ZetaEstimator::Model).estimate_rad_s2(in, 0.01), -7.0);
+  EXPECT_EQ(ZetaHat(ZetaEstimator::None).estimate_rad_s2(in, 0.01), 0.0);
+}
+
+TEST(Controllers, FactoryBuildsTheRequestedKind) {
+  const ControllerGains g;
+  EXPECT_NE(dynamic_cast<BsmcController*>(makeJointController(ControllerKind::Bsmc, ZetaEstimator::TimeDelay, g).get()), nullptr);
+  EXPECT_NE(dynamic_cast<SmcController*>(makeJointController(ControllerKind::Smc, ZetaEstimator::Model, g).get()), nullptr);
+  EXPECT_NE(dynamic_cast<PidController*>(makeJointController(ControllerKind::Pid, ZetaEstimator::None, g).get()), nullptr);
+}
+
+TEST(Controllers, RejectInvalidGainsAndInputs) {
+  ControllerGains bad_phi;
+  bad_phi.phi = -0.1;
+  EXPECT_THROW(makeJointController(ControllerKind::Bsmc, ZetaEstimator::TimeDelay, bad_phi), std::invalid_argument);
+  ControllerGains bad_scale;
+  bad_scale.input_gain_scale = 0.0;
+  EXPECT_THROW(makeJointController(ControllerKind::Smc, ZetaEstimator::TimeDelay, bad_scale), std::invalid_argument);
+  for (ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::Smc}) {
+    auto controller = makeJointController(kind, ZetaEstimator::TimeDelay, ControllerGains{});
+    ControlInput in = typicalInput();
+    in.lambda_nominal = 0.0;
+    EXPECT_THROW(controller->command_Pa(in), std::invalid_argument);
+    in = typicalInput();
+    in.angle_rad = std::nan("");
+    EXPECT_THROW(controller->command_Pa(in), std::invalid_argument);
+  }
+  for (ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::Smc, ControllerKind::Pid}) {
+    auto controller = makeJointController(kind, ZetaEstimator::TimeDelay, ControllerGains{});
+    ControlInput in = typicalInput();
+    in.sample_time_s = 0.0;
+    EXPECT_THROW(controller->command_Pa(in), std::invalid_argument);
+    in = typicalInput();
+    in.command_min_Pa = 1.0;
+    in.command_max_Pa = -1.0;
+    EXPECT_THROW(controller->command_Pa(in), std::invalid_argument);
+  }
+}
+
+TEST(Controllers, CommandsStayWithinTheLimitsAndReachThem) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  ControllerGains g;
+  g.kp_Pa_per_rad = 1e6;
+  g.ki_Pa_per_rad_s = 1e5;
+  g.kd_Pa_s_per_rad = 1e4;
+  for (ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::Smc, ControllerKind::Pid}) {
+    for (ZetaEstimator zeta : {ZetaEstimator::TimeDelay, ZetaEstimator::Model, ZetaEstimator::None}) {
+      auto controller = makeJointController(kind, zeta, g);
+      int at_min = 0, at_max = 0;
+      for (int k = 0; k < 2000; ++k) {
+        ControlInput in = typicalInput();
+        in.angle_rad = unit(rng);
+        in.velocity_rad_s = 3.0 * unit(rng);
+        in.previous_acceleration_rad_s2 = 50.0 * unit(rng);
+        in.zeta_model_rad_s2 = 50.0 * unit(rng);
+        in.reference_now.angle_rad = 0.3 * unit(rng);
+        in.reference_now.acceleration_rad_s2 = 3000.0 * unit(rng);
+        in.lambda_nominal = 0.005 * (1.5 + unit(rng));
+        in.command_min_Pa = -200e3;
+        in.command_max_Pa = 350e3;
+        const double u = controller->command_Pa(in);
+        ASSERT_GE(u, in.command_min_Pa);
+        ASSERT_LE(u, in.command_max_Pa);
+        at_min += u == in.command_min_Pa;
+        at_max += u == in.command_max_Pa;
+      }
+      EXPECT_GT(at_min, 0) << name(kind) << " " << name(zeta);
+      EXPECT_GT(at_max, 0) << name(kind) << " " << name(zeta);
+    }
+  }
+}
+
+// tde: zeta_hat(k) = a(k-1) - lambda_hat u(k-1) with u(k-1) the saturated
+// command. A tde controller must then command exactly what a `model`
+// controller commands when handed that value as the model's zeta.
+TEST(Controllers, TimeDelayEstimateUsesTheSaturatedCommand) {
+  for (ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::Smc}) {
+    ControllerGains g;
+    g.input_gain_scale = 2.0;  // lambda_hat = 2 lambda_nominal
+    auto tde = makeJointController(kind, ZetaEstimator::TimeDelay, g);
+    auto model = makeJointController(kind, ZetaEstimator::Model, g);
+    ControlInput first = typicalInput();
+    first.angle_rad = 1.0;  // far off, and an impossible reference acceleration: saturates
+    first.reference_now.acceleration_rad_s2 = -5000.0;
+    first.zeta_model_rad_s2 = 0.0;
+    const double u0 = tde->command_Pa(first);
+    ASSERT_EQ(u0, first.command_min_Pa) << name(kind);
+    model->command_Pa(first);
+
+    ControlInput second = typicalInput();
+    second.previous_acceleration_rad_s2 = -4.0;
+    const double lambda_hat = second.lambda_nominal * g.input_gain_scale;
+    second.zeta_model_rad_s2 = second.previous_acceleration_rad_s2 - lambda_hat * u0;
+    const double u1 = tde->command_Pa(second);
+    ASSERT_GT(u1, second.command_min_Pa);
+    ASSERT_LT(u1, second.command_max_Pa);
+    EXPECT_NEAR(u1, model->command_Pa(second), 1e-9 * std::fabs(u1)) << name(kind);
+  }
+}
+
+TEST(Controllers, InputGainScaleDividesTheCommand) {
+  for (ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::Smc}) {
+    ControllerGains nominal, doubled;
+    doubled.input_gain_scale = 2.0;
+    ControlInput in = typicalInput();
+    in.zeta_model_rad_s2 = 3.0;
+    const double u1 = makeJointController(kind, ZetaEstimator::Model, nominal)->command_Pa(in);
+    const double u2 = makeJointController(kind, ZetaEstimator::Model, doubled)->command_Pa(in);
+    ASSERT_GT(std::fabs(u1), 100.0);
+    EXPECT_NEAR(u2, 0.5 * u1, 1e-12 * std::fabs(u1)) << name(kind);
+  }
+}
+
+// On the nominal model with exact zeta the sign term alternates every sample.
+// SMC: s(k+1) ~ s - Ts rho sign s, so y2 and the command jump by 2 rho / lambda
+// at each sample. BSMC with c1 = c2 = 1: sigma(k) ~ e2(k-1), e2 = -+rho / (1 + gamma),
+// e1(k+1) = Ts e2(k) and e(k+1) = Ts e1(k) alternate, so v = e1 + y1* = e1 - e / Ts
+// + (smooth) alternates by +-2 Ts rho / (1 + gamma), y2 = (v(k+1) - v(k)) / Ts by
+// +-4 rho / (1 + gamma), and the command jumps by 8 rho / ((1 + gamma) lambda).
+// A boundary layer wide enough that the switching map is a contraction
+// (BSMC: rho / ((1 + gamma) phi) < 1; SMC: Ts rho / phi < 1) removes the jumps,
+// leaving only the smooth variation that the reference and zeta require.
+TEST(Controllers, BoundaryLayerRemovesChatteringOnTheNominalModel) {
+  const test::NominalPlant plant;
+  const test::SineReference reference{0.1, units::deg(20.0), 0.5};
+  const int steps = 1200, period = 400;
+  struct Setup {
+    ControllerKind kind;
+    ControllerGains gains;
+    double layer_phi;
+  };
+  ControllerGains bsmc;
+  bsmc.rho = 0.5;
+  ControllerGains smc;
+  smc.rho = 0.5;
+  smc.alpha = 5.0;
+  smc.k_s = 10.0;
+  for (const Setup& s : {Setup{ControllerKind::Bsmc, bsmc, bsmc.rho}, Setup{ControllerKind::Smc, smc, 0.05}}) {
+    ControllerGains layered = s.gains;
+    layered.phi = s.layer_phi;
+    auto with_sign = makeJointController(s.kind, ZetaEstimator::Model, s.gains);
+    auto with_layer = makeJointController(s.kind, ZetaEstimator::Model, layered);
+    const test::Trace a = test::runNominalLoop(*with_sign, plant, reference, units::deg(5.0), 0.0, steps);
+    const test::Trace b = test::runNominalLoop(*with_layer, plant, reference, units::deg(5.0), 0.0, steps);
+    const double sign_variation = test::commandVariation_Pa(a, steps - period, steps);
+    const double layer_variation = test::commandVariation_Pa(b, steps - period, steps);
+    const double jump = s.kind == ControllerKind::Bsmc
+                            ? 8.0 * s.gains.rho / ((1.0 + s.gains.gamma) * plant.lambda)
+                            : 2.0 * s.gains.rho / plant.lambda;
+    std::printf("  %s: sum |du| over a period: sign %.4g Pa, boundary layer %.4g Pa (switching jumps %.4g Pa)\n",
+                name(s.kind), sign_variation, layer_variation, jump);
+    // The sign version carries the switching jump at every sample.
+    EXPECT_NEAR((sign_variation - layer_variation) / (jump * (period - 1)), 1.0, 0.1) << name(s.kind);
+    EXPECT_LT(layer_variation, 0.3 * sign_variation) << name(s.kind);
+  }
+}
+
+TEST(Pid, LawWithoutSaturation) {
+  ControllerGains g;
+  g.kp_Pa_per_rad = 1000.0;
+  g.ki_Pa_per_rad_s = 200.0;
+  g.kd_Pa_s_per_rad = 50.0;
+  PidController pid(g);
+  ControlInput in = typicalInput();  // e = -0.01 rad, v - y*' = -0.2 rad/s
+  const double e = in.angle_rad - in.reference_now.angle_rad;
+  const double ev = in.velocity_rad_s - in.reference_now.velocity_rad_s;
+  for (int k = 0; k < 50; ++k) {
+    const double expected = -(1000.0 * e + 200.0 * (k + 1) * in.sample_time_s * e + 50.0 * ev);
+    ASSERT_NEAR(pid.command_Pa(in), expected, 1e-9) << "sample " << k;
+  }
+  pid.reset();
+  EXPECT_NEAR(pid.command_Pa(in), -(1000.0 * e + 200.0 * in.sample_time_s * e + 50.0 * ev), 1e-9);
+}
+
+TEST(Pid, AntiWindupStopsIntegratingIntoSaturation) {
+  ControllerGains g;
+  g.kp_Pa_per_rad = 1000.0;
+  g.ki_Pa_per_rad_s = 1000.0;
+  PidController pid(g);
+  ControlInput in = typicalInput();
+  in.command_min_Pa = -300.0;
+  in.command_max_Pa = 300.0;
+  in.reference_now = {0.0, 0.0, 0.0};
+  in.velocity_rad_s = 0.0;
+  in.angle_rad = 1.0;  // e = 1: u = -(1000 + ...) saturates at -300
+  for (int k = 0; k < 1000; ++k) ASSERT_EQ(pid.command_Pa(in), -300.0);
+  // Without anti-windup I would be 1000 Ts = 5 rad s and u = -4900 after the flip.
+  EXPECT_EQ(pid.integral_rad_s(), 0.0);
+  in.angle_rad = -0.1;  // the error flips: out of saturation at once
+  EXPECT_NEAR(pid.command_Pa(in), -(1000.0 * -0.1 + 1000.0 * in.sample_time_s * -0.1), 1e-12);
+  // Saturated, but the error drives it back: the integral still moves.
+  PidController recovering(g);
+  in.angle_rad = 1.0;
+  recovering.command_Pa(in);
+  in.angle_rad = -0.5;  // kp e = -500 -> u = +500 saturated at +300; -ki Ts e > 0 pushes outward
+  recovering.command_Pa(in);
+  EXPECT_EQ(recovering.integral_rad_s(), 0.0);
+  g.kp_Pa_per_rad = -2000.0;  // (a perverse sign) now integration points back in
+  PidController inward(g);
+  in.angle_rad = -0.5;  // u = -(1000 - 2.5) ~ -997 saturated low; -ki Ts e = +2.5 points inward
+  inward.command_Pa(in);
+  EXPECT_NEAR(inward.integral_rad_s(), in.sample_time_s * -0.5, 1e-15);
+}
+
+// Same inputs -> bit-identical commands; reset() restores the k = 0 state.
+TEST(Controllers, DeterministicAndResettable) {
+  const test::NominalPlant plant;
+  const test::SineReference reference;
+  ControllerGains g;
+  g.c1 = 0.2;
+  g.c2 = 0.2;
+  g.kp_Pa_per_rad = 4e4;
+  g.ki_Pa_per_rad_s = 1e4;
+  g.kd_Pa_s_per_rad = 4e3;
+  for (ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::Smc, ControllerKind::Pid}) {
+    auto first = makeJointController(kind, ZetaEstimator::TimeDelay, g);
+    auto second = makeJointController(kind, ZetaEstimator::TimeDelay, g);
+    const test::Trace a = test::runNominalLoop(*first, plant, reference, 0.1, 0.05, 600);
+    const test::Trace b = test::runNominalLoop(*second, plant, reference, 0.1, 0.05, 600);
+    first->reset();
+    const test::Trace c = test::runNominalLoop(*first, plant, reference, 0.1, 0.05, 600);
+    ASSERT_EQ(a.command_Pa.size(), 600u);
+    EXPECT_EQ(std::memcmp(a.command_Pa.data(), b.command_Pa.data(), 600 * sizeof(double)), 0) << name(kind);
+    EXPECT_EQ(std::memcmp(a.command_Pa.data(), c.command_Pa.data(), 600 * sizeof(double)), 0) << name(kind);
+    // Not trivially constant.
+    EXPECT_NE(a.command_Pa[10], a.command_Pa[300]);
+  }
+}
+
+}  // namespace
+}  // namespace rehab
+
+namespace rehab {
+namespace {
+
+// e2(k-1) = 0 at k = 0 whatever a(k-1) the caller passes, also after reset().
+// A wide boundary layer makes the command depend on sigma continuously.
+TEST(Controllers, BsmcFirstSampleHasNoPreviousE2) {
+  ControllerGains g;
+  g.phi = 100.0;
+  BsmcController bsmc(ZetaEstimator::Model, g);
+  ControlInput in = typicalInput();
+  in.previous_acceleration_rad_s2 = 0.0;
+  const double reference_command = BsmcController(ZetaEstimator::Model, g).command_Pa(in);
+  in.previous_acceleration_rad_s2 = 5.0;
+  EXPECT_EQ(bsmc.command_Pa(in), reference_command);
+  const double second = bsmc.command_Pa(in);  // now e2(k-1) = 5 - y2*(k-1) counts
+  EXPECT_GT(std::fabs(second - reference_command), 1.0);
+  bsmc.reset();
+  EXPECT_EQ(bsmc.command_Pa(in), reference_command);
+}
+
+}  // namespace
+}  // namespace rehab
