@@ -217,6 +217,49 @@ TEST(BsmcNominal, ErrorEntersDerivedBandFromRandomInitialErrors) {
   }
 }
 
+// With realistic valve limits (+-300 kPa at lambda = 0.005 rad/s^2 per Pa) a
+// 10 deg initial error saturates the dead-beat law for a few samples (and
+// c1 = c2 = 0.5 for one). Once the
+// command is inside the limits again the loop is the linear one above, so
+// (B1) holds again from the state after the last saturated sample.
+TEST(BsmcNominal, AfterSaturationTheDerivedBoundHoldsAgain) {
+  NominalPlant plant;
+  plant.command_min_Pa = -300e3;
+  plant.command_max_Pa = 300e3;
+  const double Ts = plant.sample_time_s;
+  const SineReference ref = references()[1];
+  const int steps = 1000;
+  ControllerGains half = table1();
+  half.c1 = 0.5;
+  half.c2 = 0.5;
+  half.phi = 0.02;
+  for (const ControllerGains& g : {table1(), half}) {
+    for (double e0_deg : {10.0, -10.0}) {
+      auto controller = makeJointController(ControllerKind::Bsmc, ZetaEstimator::Model, g);
+      const Trace trace = test::runNominalLoop(*controller, plant, ref, units::deg(e0_deg), 0.0, steps);
+      int last_saturated = -1;
+      for (int k = 0; k < steps; ++k) {
+        if (std::fabs(trace.command_Pa[k]) >= plant.command_max_Pa) last_saturated = k;
+      }
+      ASSERT_GE(last_saturated, 0) << "the case must saturate";
+      ASSERT_LT(last_saturated, 50);
+      const int from = last_saturated + 1;
+      auto e1_at = [&](int k) {
+        return trace.velocity_rad_s[k] - ((trace.reference[k + 1].angle_rad - trace.reference[k].angle_rad) / Ts -
+                                          g.c1 * test::error_rad(trace, k) / Ts);
+      };
+      // e2(from - 1) of the saturated sample enters sigma(from) but not the
+      // linear recursion, which starts at x(from).
+      const std::vector<double> D(steps - from, Ts * g.rho / (1.0 + g.gamma));
+      const std::vector<double> bound = errorBound(g, Ts, test::error_rad(trace, from), e1_at(from), D);
+      for (int k = from; k < steps; ++k) {
+        ASSERT_LE(std::fabs(test::error_rad(trace, k)), bound[k - from] * (1.0 + 1e-9) + 1e-13) << "sample " << k;
+      }
+      EXPECT_LT(bound.back(), units::deg(0.01));
+    }
+  }
+}
+
 TEST(BsmcNominal, DeadBeatGainsSettleAtTs2RhoOverOnePlusGamma) {
   const ControllerGains g = table1();
   const double Ts = NominalPlant{}.sample_time_s;
