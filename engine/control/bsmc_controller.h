@@ -15,8 +15,9 @@ namespace rehab {
 //   sigma(k) = e2(k-1) + alpha e1(k) + beta e(k),  e2(k-1) = a(k-1) - y2*(k-1) (0 at k = 0)
 //   e2d(k)   = -(rho sw(sigma(k)) + alpha e1(k) + beta e(k)) / (1 + gamma)
 //   u(k)     = sat[(y2*(k) + e2d(k) - zeta_hat(k)) / lambda_hat]
-// sw = sign, or sat(s / phi) with a boundary layer phi > 0. Units: c1, c2,
-// alpha, beta, gamma [-]; rho and phi [rad/s^2]; u [Pa].
+// sw = sign, or sat(s / phi) with a boundary layer phi > 0. Units: sigma, rho
+// and phi [rad/s^2], so alpha [1/s] and beta [1/s^2] (eq. 29 treats them as
+// pure numbers); c1, c2, gamma [-]; u [Pa].
 class BsmcController final : public JointController {
  public:
   BsmcController(ZetaEstimator zeta, const ControllerGains& gains);
