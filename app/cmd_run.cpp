@@ -19,7 +19,7 @@ void addRunCommand(CLI::App& root, Action& action) {
   CLI::App* sub = root.add_subcommand(
       "run", "Run one scenario (default: the built-in 0.2 Hz, no load, BSMC, 3 cycles) and print its metrics");
   addScenarioOptions(*sub, *options);
-  sub->add_option("-o,--output", *output, "Output folder (timeseries.csv, metrics.json, ...)", true);
+  sub->add_option("-o,--output", *output, "Output folder (timeseries.csv, metrics.json, ...)")->capture_default_str();
   sub->add_flag("-q,--quiet", *quiet, "Print only the metrics table");
 
   sub->callback([&action, options, output, quiet] {

@@ -63,6 +63,7 @@ ScenarioLoad loadScenario(const ScenarioOptions& o) {
     s.controller.kind = o.controller == "smc" ? ControllerKind::Smc
                         : o.controller == "pid" ? ControllerKind::Pid
                                                 : ControllerKind::Bsmc;
+    s.controller.gains = {defaultGains(s.controller.kind), defaultGains(s.controller.kind)};
   }
   if (o.frequency_Hz > 0.0) s.gait.frequency_Hz = o.frequency_Hz;
   if (o.cycles > 0.0) s.gait.cycles = o.cycles;

@@ -20,6 +20,42 @@ const char* name(ZetaEstimator estimator) {
   return "?";
 }
 
+// Tuning procedure (the same for both sliding-mode controllers): keep Table
+// 1's rho, alpha, beta, gamma; grid-search the gains it does not give, equal
+// for both joints, on the paper's four plant conditions (0.2 / 0.5 Hz x no
+// load / ramp to 75.44 N, bench set-up, default exoskeleton, tde estimator,
+// 3 cycles); pick the lowest mean RMSE over the 8 joint-conditions.
+//  - BSMC: c1 = c2 in {1, 0.5, 0.2, 0.15, 0.1, 0.07, 0.06, 0.05, 0.04, 0.03,
+//    0.02} x input_gain_scale in {0.5, 1, 1.5, 2, 2.5, 3, 5, 10}:
+//    c = 0.06, scale 2 (mean RMSE 0.94 deg, worst |e| 3.6 deg; c = 1, the
+//    dead-beat form, limit-cycles at 5.6 deg).
+//  - SMC: k_s in {0, 1, 3, 5, 10, 15, 20, 30} 1/s x input_gain_scale in
+//    {0.5, 0.7, 1, 1.5, 2, 3, 10, 30}: k_s = 20, scale 1.5 (mean RMSE 2.7 deg,
+//    worst |e| 8.5 deg).
+// Measured with the analytic reference; scenarios/tuning/ re-runs the grid.
+ControllerGains defaultGains(ControllerKind kind) {
+  ControllerGains g;  // Table 1, BSMC: rho 0.025, alpha 0.1, beta 1, gamma 0.5
+  switch (kind) {
+    case ControllerKind::Bsmc:
+      g.c1 = 0.06;
+      g.c2 = 0.06;
+      g.input_gain_scale = 2.0;
+      break;
+    case ControllerKind::Smc:  // Table 1, SMC: rho 0.025, alpha 0.1
+      g.k_s = 20.0;
+      g.input_gain_scale = 1.5;
+      break;
+    case ControllerKind::Pid:
+      // Not in the paper. Chosen so that the loop is stable on the default
+      // exoskeleton: kp 200 kPa/rad, ki 200 kPa/(rad s), kd 10 kPa s/rad.
+      g.kp_Pa_per_rad = 2.0e5;
+      g.ki_Pa_per_rad_s = 2.0e5;
+      g.kd_Pa_s_per_rad = 1.0e4;
+      break;
+  }
+  return g;
+}
+
 double bsmcStabilityBracket(const ControllerGains& g, double Ts) {
   const double Ts2 = Ts * Ts;
   return g.gamma - g.gamma * g.gamma * g.beta * g.beta / 4.0 -

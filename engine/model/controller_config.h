@@ -31,10 +31,16 @@ struct ControllerGains {
   double input_gain_scale = 1.0;
 };
 
+// Default gains of each controller kind on the default exoskeleton: Table 1
+// of the paper for rho, alpha, beta, gamma, and for the gains Table 1 does
+// not give (c1, c2, k_s, input_gain_scale) the result of the tuning procedure
+// documented in controller_config.cpp.
+ControllerGains defaultGains(ControllerKind kind);
+
 struct ControllerConfig {
   ControllerKind kind = ControllerKind::Bsmc;
   ZetaEstimator zeta = ZetaEstimator::TimeDelay;
-  PerJoint<ControllerGains> gains;
+  PerJoint<ControllerGains> gains{defaultGains(ControllerKind::Bsmc), defaultGains(ControllerKind::Bsmc)};
 };
 
 const char* name(ControllerKind kind);

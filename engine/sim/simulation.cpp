@@ -91,7 +91,7 @@ class ClosedLoop {
       if (k == samples) break;
 
       applyValveSetpoints(applied);
-      integrator_->stepTo((k + 1) * Ts_);
+      advanceTo((k + 1) * Ts_);
     }
     if (progress) progress(1.0);
 
@@ -204,6 +204,12 @@ class ClosedLoop {
     }
     plant_.muscles().setValveSetpoints_Pa(integrator_->updAdvancedState(), setpoints);
     integrator_->reinitialize(Stage::Dynamics, false);
+  }
+
+  // stepTo may return early (e.g. at the start of a continuous interval);
+  // the integrator never passes the target since interpolation is off.
+  void advanceTo(double time_s) {
+    while (integrator_->getTime() < time_s) integrator_->stepTo(time_s);
   }
 
   void checkState(const State& state) const {
