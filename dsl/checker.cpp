@@ -1,6 +1,8 @@
 #include "dsl/checker.h"
 
 #include <cmath>
+#include <functional>
+#include <optional>
 
 #include "dsl/keys.h"
 #include "dsl/value_reader.h"
@@ -96,55 +98,86 @@ void checkRunLength(RunState& s, const SourceLocation& fallback, Diagnostics& d)
   }
 }
 
-void checkActuators(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
-  for (Joint j : kJoints) {
-    const JointActuator& a = s.scenario.exoskeleton.actuators[j];
-    const std::string joint = name(j);
-    const std::string prefix = "exoskeleton." + joint + ".";
-    const SourceLocation& where =
-        placeOf(s, fallback, {(prefix + "valve.max_pressure").c_str(), "exoskeleton.valve.max_pressure",
-                              (prefix + "valve.min_pressure").c_str(), "exoskeleton.valve.min_pressure",
-                              (prefix + "nominal_pressure").c_str(), "exoskeleton.nominal_pressure"});
-    if (!(a.valve.min_pressure_Pa < a.valve.max_pressure_Pa)) {
-      d.error(where, "the " + joint + " valve's minimum pressure (" + formatNumber(a.valve.min_pressure_Pa / 1e3) +
-                         " kPa) must be below its maximum (" + formatNumber(a.valve.max_pressure_Pa / 1e3) + " kPa)");
-    } else if (a.nominal_pressure_Pa < a.valve.min_pressure_Pa || a.nominal_pressure_Pa > a.valve.max_pressure_Pa) {
-      d.error(where, "the " + joint + " nominal pressure P0 = " + formatNumber(a.nominal_pressure_Pa / 1e3) +
-                         " kPa is outside the valve's " + formatNumber(a.valve.min_pressure_Pa / 1e3) + " .. " +
-                         formatNumber(a.valve.max_pressure_Pa / 1e3) + " kPa");
+// Reports a per-joint problem once for both joints when it reads the same
+// for both ("the hip and knee ..."), else once per joint that has it.
+// `problem(joint, label)` returns the message naming the joint `label`.
+using JointProblem = std::function<std::optional<std::string>(Joint, const std::string& label)>;
+void reportPerJoint(Diagnostics& d, Severity severity, const PerJoint<SourceLocation>& where,
+                    const JointProblem& problem) {
+  auto emit = [&](const SourceLocation& at, const std::string& message) {
+    if (severity == Severity::Warning) {
+      d.warning(at, message);
+    } else {
+      d.error(at, message);
     }
-    if (a.initial_contraction_m > kPamMaxContractionFraction * a.rest_length_m) {
-      d.error(placeOf(s, fallback, {(prefix + "initial_contraction").c_str(), "exoskeleton.initial_contraction",
-                                    (prefix + "rest_length").c_str(), "exoskeleton.rest_length"}),
-              "the " + joint + " muscles' initial contraction y0 = " + formatNumber(a.initial_contraction_m * 1e3) +
-                  " mm exceeds 30 % of their rest length (" + formatNumber(a.rest_length_m * 1e3) + " mm)");
-    }
+  };
+  const auto hip = problem(Joint::Hip, "@");
+  const auto knee = problem(Joint::Knee, "@");
+  if (hip && knee && *hip == *knee) {
+    emit(where.hip, *problem(Joint::Hip, "hip and knee"));
+    return;
   }
+  for (Joint j : kJoints) {
+    if (auto message = problem(j, name(j))) emit(where[j], *message);
+  }
+}
+
+void checkActuators(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  PerJoint<SourceLocation> pressure_at, contraction_at;
+  for (Joint j : kJoints) {
+    const std::string prefix = std::string("exoskeleton.") + name(j) + ".";
+    pressure_at[j] = placeOf(s, fallback, {(prefix + "valve.max_pressure").c_str(), "exoskeleton.valve.max_pressure",
+                                           (prefix + "valve.min_pressure").c_str(), "exoskeleton.valve.min_pressure",
+                                           (prefix + "nominal_pressure").c_str(), "exoskeleton.nominal_pressure"});
+    contraction_at[j] = placeOf(s, fallback, {(prefix + "initial_contraction").c_str(), "exoskeleton.initial_contraction",
+                                              (prefix + "rest_length").c_str(), "exoskeleton.rest_length"});
+  }
+  const PerJoint<JointActuator>& actuators = s.scenario.exoskeleton.actuators;
+  auto kpa = [](double pa) { return formatNumber(pa / 1e3) + " kPa"; };
+  reportPerJoint(d, Severity::Error, pressure_at, [&](Joint j, const std::string& joint) -> std::optional<std::string> {
+    const JointActuator& a = actuators[j];
+    if (!(a.valve.min_pressure_Pa < a.valve.max_pressure_Pa)) {
+      return "the " + joint + " valves' minimum pressure (" + kpa(a.valve.min_pressure_Pa) +
+             ") must be below their maximum (" + kpa(a.valve.max_pressure_Pa) + ")";
+    }
+    if (a.nominal_pressure_Pa < a.valve.min_pressure_Pa || a.nominal_pressure_Pa > a.valve.max_pressure_Pa) {
+      return "the " + joint + " nominal pressure P0 = " + kpa(a.nominal_pressure_Pa) + " is outside the valves' " +
+             formatNumber(a.valve.min_pressure_Pa / 1e3) + " .. " + kpa(a.valve.max_pressure_Pa);
+    }
+    return std::nullopt;
+  });
+  reportPerJoint(d, Severity::Error, contraction_at, [&](Joint j, const std::string& joint) -> std::optional<std::string> {
+    const JointActuator& a = actuators[j];
+    if (a.initial_contraction_m <= kPamMaxContractionFraction * a.rest_length_m) return std::nullopt;
+    return "the " + joint + " muscles' initial contraction y0 = " + formatNumber(a.initial_contraction_m * 1e3) +
+           " mm exceeds 30 % of their rest length (" + formatNumber(a.rest_length_m * 1e3) + " mm)";
+  });
 }
 
 void checkController(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
   const ControllerConfig& c = s.scenario.controller;
   const SourceLocation& kind_at = placeOf(s, fallback, {"controller.kind"});
   if (c.kind == ControllerKind::Pid) {
-    for (Joint j : kJoints) {
-      if (c.gains[j].kp_Pa_per_rad <= 0.0) {
-        d.error(kind_at, std::string("a pid controller needs 'kp' for the ") + name(j) +
-                             " (write controller.kp or controller." + name(j) + ".kp, e.g. 500 kPa/rad)");
-      }
-    }
+    reportPerJoint(d, Severity::Error, {kind_at, kind_at}, [&](Joint j, const std::string& joint) -> std::optional<std::string> {
+      if (c.gains[j].kp_Pa_per_rad > 0.0) return std::nullopt;
+      return "a pid controller needs 'kp' for the " + joint + ", e.g. controller { kp = 500 kPa/rad }";
+    });
     return;
   }
   if (c.kind != ControllerKind::Bsmc) return;
+  PerJoint<SourceLocation> gains_at;
   for (Joint j : kJoints) {
-    const double bracket = bsmcStabilityBracket(c.gains[j], s.scenario.simulation.sample_time_s);
-    if (bracket <= 0.0) {
-      const std::string p = std::string("controller.") + name(j) + ".";
-      d.warning(placeOf(s, kind_at, {(p + "gamma").c_str(), (p + "beta").c_str(), (p + "alpha").c_str(),
-                                     "controller.gamma", "controller.beta", "controller.alpha"}),
-                std::string("the ") + name(j) + " BSMC gains violate eq. 29: gamma - gamma^2 beta^2 / 4 - " +
-                    "alpha^2 gamma^2 / (4 (1 - Ts^2)) - Ts^2 = " + formatNumber(bracket) + " is not positive");
-    }
+    const std::string p = std::string("controller.") + name(j) + ".";
+    gains_at[j] = placeOf(s, kind_at, {(p + "gamma").c_str(), (p + "beta").c_str(), (p + "alpha").c_str(),
+                                       "controller.gamma", "controller.beta", "controller.alpha"});
   }
+  const double Ts = s.scenario.simulation.sample_time_s;
+  reportPerJoint(d, Severity::Warning, gains_at, [&](Joint j, const std::string& joint) -> std::optional<std::string> {
+    const double bracket = bsmcStabilityBracket(c.gains[j], Ts);
+    if (bracket > 0.0) return std::nullopt;
+    return "the " + joint + " BSMC gains violate eq. 29: gamma - gamma^2 beta^2 / 4 - alpha^2 gamma^2 / " +
+           "(4 (1 - Ts^2)) - Ts^2 = " + formatNumber(bracket) + " is not positive";
+  });
 }
 
 void checkRangeOfMotion(RunState& s, const SourceLocation& fallback, Diagnostics& d) {

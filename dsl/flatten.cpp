@@ -15,6 +15,9 @@ namespace {
 // Includes nested deeper than this are refused (a cycle is caught earlier;
 // this bounds a long chain of distinct files).
 constexpr std::size_t kMaxIncludeDepth = 32;
+// Includes read for one scenario, all files together: a bound on the work a
+// file whose includes fan out can cause.
+constexpr int kMaxIncludes = 256;
 
 std::string join(const std::string& prefix, const std::string& rest) {
   return prefix.empty() ? rest : prefix + "." + rest;
@@ -191,6 +194,12 @@ class Flattener {
                          "includes nested more than " + std::to_string(kMaxIncludeDepth) + " deep");
       return;
     }
+    if (++includes_read_ > kMaxIncludes) {
+      if (includes_read_ == kMaxIncludes + 1) {
+        diagnostics_.error(item.label_location, "more than " + std::to_string(kMaxIncludes) + " includes");
+      }
+      return;
+    }
     const std::optional<std::string> text = reader_ ? reader_(resolved) : std::nullopt;
     if (!text) {
       diagnostics_.error(item.label_location, "cannot read included file '" + display + "'");
@@ -249,7 +258,9 @@ class Flattener {
       items(sub.items, inner, Place::Session, session.assignments);
       doc_.sessions.push_back(std::move(session));
     }
-    if (doc_.sessions.empty()) diagnostics_.error(item.location, "a protocol needs at least one session");
+    const bool any_session = std::any_of(item.items.begin(), item.items.end(),
+                                         [](const Item& i) { return i.kind == ItemKind::Session; });
+    if (!any_session) diagnostics_.error(item.location, "a protocol needs at least one session");
   }
 
   void rejectLabels(const Value& v) {
@@ -273,6 +284,7 @@ class Flattener {
   const KeyTable& keys_;
   std::vector<std::pair<std::string, std::string>> stack_;  // (identity, display) of open files
   int next_scope_ = 0;
+  int includes_read_ = 0;
   bool seen_scenario_ = false;
 };
 

@@ -11,6 +11,14 @@ PerJoint<AngleRange> defaultRangeOfMotion() {
   return {{units::deg(-30.0), units::deg(120.0)}, {units::deg(-135.0), units::deg(0.0)}};
 }
 
+// Profiles built into the program (gait_data/README.md); the same list as
+// io::builtinGaitProfileNames() (a test keeps them equal; dsl/ does not link
+// io/). A file is given with gait.file.
+const std::vector<std::string>& builtinGaitProfiles() {
+  static const std::vector<std::string> names = {"opensim_subject01", "schwartz2008_children"};
+  return names;
+}
+
 void KeyTable::add(std::string key, std::string slot, KeyApply apply) {
   std::string prefix;
   std::size_t start = 0;
@@ -239,15 +247,9 @@ void exoskeletonKeys(Builder& b) {
 }
 
 // --- gait ---
-// Profiles built into the program (gait_data/); a file is given with gait.file.
-const std::vector<std::string>& builtinProfiles() {
-  static const std::vector<std::string> names = {"opensim_subject01"};
-  return names;
-}
-
 void gaitKeys(Builder& b) {
   b.add("gait.profile", [](KeyContext& c) {
-    if (auto v = c.read.choice(c.value(), builtinProfiles())) {
+    if (auto v = c.read.choice(c.value(), builtinGaitProfiles())) {
       c.state.scenario.gait.profile = *v;
       c.state.scenario.gait.profile_file.clear();
     }
@@ -259,11 +261,10 @@ void gaitKeys(Builder& b) {
       c.read.error(c.value().location, "'" + c.read.key() + "' needs a file name");
       return;
     }
-    const std::filesystem::path resolved = (c.assignment.directory / *v).lexically_normal();
     std::error_code ec;
+    const std::filesystem::path resolved = std::filesystem::absolute(c.assignment.directory / *v, ec).lexically_normal();
     if (!std::filesystem::is_regular_file(resolved, ec)) {
-      c.read.error(c.value().location, "gait file \"" + *v + "\" not found (looked for '" +
-                                           resolved.generic_string() + "')");
+      c.read.error(c.value().location, "gait file \"" + *v + "\" not found (paths are relative to the scenario's folder)");
       return;
     }
     c.state.scenario.gait.profile = *v;

@@ -30,6 +30,9 @@ struct KeySpec {
   KeyApply apply;   // reads the value, reports its mistakes, sets the state
 };
 
+// Names accepted by gait.profile (the built-in gait profiles).
+const std::vector<std::string>& builtinGaitProfiles();
+
 // Every key the language knows; documented in dsl/KEYS.md.
 class KeyTable {
  public:

@@ -182,6 +182,7 @@ class Lexer {
     if (!std::isfinite(t.number)) {
       diagnostics_.error({file_, t.line, t.column}, "number '" + t.text + "' is too large");
       t.number = 0.0;
+      t.bad = true;
     }
     return true;
   }
@@ -192,6 +193,7 @@ class Lexer {
     while (true) {
       if (pos_ >= text_.size() || peek() == '\n') {
         diagnostics_.error({file_, t.line, t.column}, "unterminated string: add a closing '\"' on the same line");
+        t.bad = true;
         break;
       }
       const char c = peek();

@@ -29,6 +29,7 @@ struct Token {
   std::size_t offset = 0;  // byte offset of the token in the text
   std::size_t end = 0;     // one past its last byte
   bool line_start = false; // first token on its line
+  bool bad = false;        // already reported by the lexer (unterminated string, huge number)
 };
 
 const char* describe(TokenKind kind);

@@ -46,7 +46,12 @@ class Parser {
   Parser(const std::string& text, const std::string& file, Diagnostics& d, int line_offset)
       : text_(text), file_(file), diagnostics_(d) {
     tokens_ = lex(text, file, d);
-    for (Token& t : tokens_) t.line += line_offset;
+    for (Token& t : tokens_) {
+      t.line += line_offset;
+      // An unterminated string swallows the rest of its line, braces too:
+      // an unclosed '{' after it is a consequence, not another mistake.
+      if (t.bad && t.kind == TokenKind::String) unclosed_string_ = true;
+    }
   }
 
   FileSyntax parseFile() {
@@ -76,7 +81,14 @@ class Parser {
   }
   bool at(TokenKind kind) const { return peek().kind == kind; }
   bool atWord(const char* word) const { return at(TokenKind::Identifier) && peek().text == word; }
+  // Consumes the current token; a token the lexer already reported ends
+  // the item silently.
   const Token& take() {
+    if (peek().bad) throw SyntaxError{};
+    return skip();
+  }
+  // Consumes the current token whatever it is (recovery).
+  const Token& skip() {
     const Token& t = peek();
     if (pos_ < tokens_.size() - 1) ++pos_;
     previous_end_ = t.end;
@@ -125,7 +137,7 @@ class Parser {
       if (depth == 0 && moved && t.line_start && t.kind == TokenKind::Identifier) return;
       if (t.kind == TokenKind::LBrace) ++depth;
       if (t.kind == TokenKind::RBrace) --depth;
-      take();
+      skip();
       moved = true;
     }
   }
@@ -136,16 +148,16 @@ class Parser {
   void parseItems(std::vector<Item>& out, const Token* open) {
     while (true) {
       if (at(TokenKind::End)) {
-        if (open) diagnostics_.error(where(*open), "this '{' is never closed: add a matching '}'");
+        if (open && !unclosed_string_) diagnostics_.error(where(*open), "this '{' is never closed: add a matching '}'");
         return;
       }
       if (at(TokenKind::RBrace)) {
         if (open) {
-          take();
+          skip();
           return;
         }
         diagnostics_.error(where(peek()), "unmatched '}'");
-        take();
+        skip();
         continue;
       }
       const std::size_t before = pos_;
@@ -153,7 +165,7 @@ class Parser {
         out.push_back(parseItem());
       } catch (const SyntaxError&) {
         synchronize();
-        if (pos_ == before && !at(TokenKind::RBrace) && !at(TokenKind::End)) take();
+        if (pos_ == before && !at(TokenKind::RBrace) && !at(TokenKind::End)) skip();
       }
     }
   }
@@ -416,6 +428,7 @@ class Parser {
   std::size_t pos_ = 0;
   std::size_t previous_end_ = 0;
   int depth_ = 0;
+  bool unclosed_string_ = false;
 };
 
 }  // namespace

@@ -1,0 +1,74 @@
+// Every tests/dsl/invalid/NAME.rehab gives exactly the diagnostics of
+// NAME.expected, byte for byte, through the library and through
+// `rehabsim check` (in-process).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
+#include "app/cmd_check.h"
+#include "test_support.h"
+
+namespace rehab::dsl {
+namespace {
+
+using testing::readText;
+using testing::sourceDir;
+
+std::filesystem::path invalidDir() { return sourceDir() / "tests/dsl/invalid"; }
+
+std::vector<std::string> invalidNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(invalidDir())) {
+    if (entry.path().extension() == ".rehab") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(InvalidFiles, AtLeastThirtyEachWithExpectedOutput) {
+  const std::vector<std::string> names = invalidNames();
+  EXPECT_GE(names.size(), 30u);
+  for (const std::string& name : names) {
+    EXPECT_TRUE(std::filesystem::exists(invalidDir() / (name + ".expected"))) << name;
+  }
+}
+
+TEST(InvalidFiles, DiagnosticsMatchExpectedByteForByte) {
+  testing::WorkingDirectory here(invalidDir());
+  for (const std::string& name : invalidNames()) {
+    const LoadResult result = loadScenarioFile(name + ".rehab");
+    const std::string expected = readText(name + ".expected");
+    EXPECT_EQ(result.formattedDiagnostics(), expected) << "in " << name << ".rehab";
+    EXPECT_FALSE(expected.empty()) << name;
+    // Only warnings_only.rehab is free of errors; every other file must fail.
+    EXPECT_EQ(result.ok(), name == "warnings_only") << name;
+  }
+}
+
+TEST(InvalidFiles, CheckCommandPrintsTheSameAndFails) {
+  testing::WorkingDirectory here(invalidDir());
+  for (const std::string& name : invalidNames()) {
+    std::ostringstream out, err;
+    const int code = app::checkScenarioFiles({name + ".rehab"}, {}, out, err);
+    const std::string expected = readText(name + ".expected");
+    ASSERT_GE(err.str().size(), name == "warnings_only" ? expected.size() : expected.size() + 1) << name;
+    EXPECT_EQ(err.str().substr(0, expected.size()), expected) << name;
+    if (name == "warnings_only") {
+      EXPECT_EQ(code, 0);
+      EXPECT_EQ(out.str(), "warnings_only.rehab: OK, 1 run, 3 warnings\n");
+    } else {
+      EXPECT_EQ(code, 1) << name;
+      EXPECT_EQ(out.str(), "") << name;
+    }
+  }
+}
+
+TEST(InvalidFiles, SeveralIndependentErrorsInOneRun) {
+  testing::WorkingDirectory here(invalidDir());
+  EXPECT_EQ(loadScenarioFile("several_errors.rehab").diagnostics.errorCount(), 3);
+}
+
+}  // namespace
+}  // namespace rehab::dsl

@@ -1,0 +1,123 @@
+// Every file in scenarios/ checks without errors; the built-in default equals
+// scenarios/default.rehab; the key documentation and the built-in gait names
+// stay in step with the code.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "app/cmd_check.h"
+#include "dsl/embedded_default.h"
+#include "dsl/keys.h"
+#include "io/gait_loader.h"
+#include "test_support.h"
+
+namespace rehab::dsl {
+namespace {
+
+using testing::readText;
+using testing::sourceDir;
+
+std::vector<std::filesystem::path> scenarioFiles() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(sourceDir() / "scenarios")) {
+    if (e.is_regular_file() && e.path().extension() == ".rehab") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(Scenarios, EveryFileChecksWithoutErrors) {
+  const auto files = scenarioFiles();
+  EXPECT_GE(files.size(), 15u);
+  for (const auto& file : files) {
+    const LoadResult r = loadScenarioFile(file);
+    EXPECT_TRUE(r.ok()) << file << "\n" << r.formattedDiagnostics();
+    EXPECT_FALSE(r.runs.empty()) << file;
+    for (const ScenarioRun& run : r.runs) EXPECT_TRUE(run.valid) << run.id;
+  }
+}
+
+TEST(Scenarios, CheckCommandSummarisesEachFile) {
+  std::ostringstream out, err;
+  const std::string paper = (sourceDir() / "scenarios/paper.rehab").string();
+  const std::string single = (sourceDir() / "scenarios/paper/bsmc_0.2hz_noload.rehab").string();
+  EXPECT_EQ(app::checkScenarioFiles({paper, single}, {}, out, err), 0);
+  EXPECT_EQ(out.str(), paper + ": OK, 8 runs, 1 warning\n" + single + ": OK, 1 run\n");
+  // The warning of the paper: its ramp exceeds a 70 kg subject's rated load.
+  EXPECT_NE(err.str().find("warning: the load peaks at 75.44 N, above the rated load of 56.35 N"), std::string::npos);
+
+  std::ostringstream out2, err2;
+  EXPECT_EQ(app::checkScenarioFiles({single}, {"gait.frequency=9Hz"}, out2, err2), 1);
+  EXPECT_EQ(out2.str(), "");
+  EXPECT_NE(err2.str().find(single + ": 1 error\n"), std::string::npos);
+}
+
+TEST(Scenarios, PaperFilesUseTableOneGains) {
+  const LoadResult bsmc = loadScenarioFile(sourceDir() / "scenarios/paper/bsmc_0.5hz_load.rehab");
+  ASSERT_EQ(bsmc.runs.size(), 1u);
+  const Scenario& s = bsmc.runs[0].scenario;
+  EXPECT_EQ(s.controller.kind, ControllerKind::Bsmc);
+  for (Joint j : kJoints) {
+    EXPECT_DOUBLE_EQ(s.controller.gains[j].rho, 0.025);
+    EXPECT_DOUBLE_EQ(s.controller.gains[j].alpha, 0.1);
+    EXPECT_DOUBLE_EQ(s.controller.gains[j].beta, 1.0);
+    EXPECT_DOUBLE_EQ(s.controller.gains[j].gamma, 0.5);
+  }
+  EXPECT_DOUBLE_EQ(s.gait.frequency_Hz, 0.5);
+  EXPECT_DOUBLE_EQ(s.duration_s(), 6.0);  // 3 cycles of 2 s
+  EXPECT_DOUBLE_EQ(s.load.ramp_to_N, 75.44);
+  EXPECT_DOUBLE_EQ(s.load.ramp_duration_s, 15.0);
+  EXPECT_EQ(s.exoskeleton.setup, Setup::Bench);
+  EXPECT_EQ(s.gait.profile, "opensim_subject01");
+}
+
+TEST(Scenarios, EmbeddedDefaultEqualsItsFile) {
+  EXPECT_EQ(std::string(embeddedDefaultScenario()), readText(sourceDir() / "scenarios/default.rehab"));
+  const LoadResult r = loadScenarioText(embeddedDefaultScenario(), kEmbeddedDefaultName);
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  ASSERT_EQ(r.runs.size(), 1u);
+  const Scenario& s = r.runs[0].scenario;
+  EXPECT_DOUBLE_EQ(s.gait.frequency_Hz, 0.2);
+  EXPECT_EQ(s.load.kind, LoadKind::None);
+  EXPECT_EQ(s.controller.kind, ControllerKind::Bsmc);
+  EXPECT_DOUBLE_EQ(s.gait.cycles, 3.0);
+  EXPECT_EQ(s.source_text, embeddedDefaultScenario());
+}
+
+TEST(Scenarios, CustomGaitFileIsResolvedNextToTheScenario) {
+  const LoadResult r = loadScenarioFile(sourceDir() / "scenarios/examples/custom_gait_file.rehab");
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  const GaitSpec& g = r.runs[0].scenario.gait;
+  EXPECT_TRUE(std::filesystem::path(g.profile_file).is_absolute());
+  EXPECT_TRUE(std::filesystem::equivalent(g.profile_file,
+                                          sourceDir() / "gait_data/opensim_gait10dof18musc_subject01_right.csv"));
+  EXPECT_EQ(g.hip_column, "hip_flexion_deg");
+}
+
+TEST(Keys, EveryKeyIsDocumented) {
+  const std::string doc = readText(sourceDir() / "dsl/KEYS.md");
+  for (const KeySpec& k : KeyTable::instance().all()) {
+    // Per-joint and per-muscle variants are documented once, by their last parts.
+    std::string key = k.key;
+    for (const char* joint : {".hip.", ".knee."}) {
+      const auto at = key.find(joint);
+      if (at != std::string::npos) key.replace(at, std::string(joint).size(), ".");
+    }
+    const auto last = key.rfind('.');
+    const std::string leaf = last == std::string::npos ? key : key.substr(last + 1);
+    // Written as `leaf` or `prefix.leaf` in the tables.
+    bool found = false;
+    for (auto at = doc.find(leaf + "`"); at != std::string::npos && !found; at = doc.find(leaf + "`", at + 1)) {
+      found = at > 0 && (doc[at - 1] == '`' || doc[at - 1] == '.');
+    }
+    EXPECT_TRUE(found) << k.key << " is not in dsl/KEYS.md";
+  }
+}
+
+TEST(Keys, BuiltinGaitProfilesMatchTheLoader) {
+  EXPECT_EQ(builtinGaitProfiles(), io::builtinGaitProfileNames());
+}
+
+}  // namespace
+}  // namespace rehab::dsl

@@ -1,0 +1,157 @@
+// Numbers with units become SI values; wrong dimensions are rejected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/model/pam_coefficients.h"
+#include "test_support.h"
+
+namespace rehab::dsl {
+namespace {
+
+using testing::loadText;
+
+Scenario only(const std::string& text) {
+  const LoadResult r = loadText(text);
+  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
+  if (r.runs.size() != 1) {
+    ADD_FAILURE() << "expected one run, got " << r.runs.size();
+    return {};
+  }
+  return r.runs[0].scenario;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+TEST(Units, EveryUnitConvertsToSi) {
+  const Scenario s = only(R"(
+    subject { mass = 70000 g  height = 172 cm }
+    gait { frequency = 0.5 Hz  hip.range = -0.2 rad .. 15 deg  knee.range = -40 deg .. 0 rad }
+    exoskeleton { hip.pulley_radius = 3 cm  knee.pulley_radius = 25 mm  rest_length = 0.3 m
+                  valve.max_pressure = 6 bar  nominal_pressure = 250 kPa  valve.min_pressure = 1000 Pa
+                  valve.time_constant = 40 ms  valve.dead_time = 0.02 s }
+    simulation { sample_time = 2 ms  duration = 10 s }
+    reference { torque_fraction_limit = 75 % }
+  )");
+  EXPECT_DOUBLE_EQ(s.subject.mass_kg, 70.0);
+  EXPECT_DOUBLE_EQ(s.subject.height_m, 1.72);
+  EXPECT_DOUBLE_EQ(s.gait.frequency_Hz, 0.5);
+  EXPECT_DOUBLE_EQ(s.gait.range.hip.min_rad, -0.2);
+  EXPECT_DOUBLE_EQ(s.gait.range.hip.max_rad, 15.0 * kPi / 180.0);
+  EXPECT_DOUBLE_EQ(s.gait.range.knee.min_rad, -40.0 * kPi / 180.0);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.pulley_radius_m, 0.03);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.pulley_radius_m, 0.025);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.rest_length_m, 0.3);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.valve.max_pressure_Pa, 600.0e3);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.nominal_pressure_Pa, 250.0e3);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.valve.min_pressure_Pa, 1000.0);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.valve.time_constant_s, 0.04);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.valve.dead_time_s, 0.02);
+  EXPECT_DOUBLE_EQ(s.simulation.sample_time_s, 0.002);
+  EXPECT_DOUBLE_EQ(s.simulation.duration_s, 10.0);
+  EXPECT_DOUBLE_EQ(s.reference.torque_fraction_limit, 0.75);
+}
+
+TEST(Units, CompoundUnits) {
+  const Scenario s = only(R"(
+    controller pid { kp = 500 kPa/rad  ki = 2 kPa/rad/s  kd = 1 kPa*s/rad }
+    reference { max_velocity = 360 deg/s  knee.max_acceleration = 2 rad/s^2 }
+    exoskeleton.passive_damping = 0.8 N*m*s/rad
+  )");
+  EXPECT_DOUBLE_EQ(s.controller.gains.hip.kp_Pa_per_rad, 500.0e3);
+  EXPECT_DOUBLE_EQ(s.controller.gains.knee.ki_Pa_per_rad_s, 2.0e3);
+  EXPECT_DOUBLE_EQ(s.controller.gains.knee.kd_Pa_s_per_rad, 1.0e3);
+  EXPECT_NEAR(s.reference.max_velocity_rad_s.hip, 2.0 * kPi, 1e-12);
+  EXPECT_DOUBLE_EQ(s.reference.max_acceleration_rad_s2.knee, 2.0);
+  EXPECT_DOUBLE_EQ(s.reference.max_acceleration_rad_s2.hip, ReferenceSettings{}.max_acceleration_rad_s2.hip);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.passive_damping_Nms_per_rad, 0.8);
+}
+
+// The published "ideal" set written out in its table units (mm, kPa) must
+// equal the built-in set converted by engine/model/pam_coefficients.
+TEST(Units, MuscleCoefficientsInPublishedUnits) {
+  const Scenario s = only(R"(
+    exoskeleton.knee.posterior {
+      K0 = 5.71 N/mm  K1 = 0.0307 N/mm/kPa  B0i = 1.01 N*s/mm  B1i = 0.00691 N*s/mm/kPa
+      B0d = 0.60 N*s/mm  B1d = -0.000803 N*s/mm/kPa  F0 = 179.2 N  F1 = 1.39 N/kPa
+    }
+    exoskeleton.muscles = S1
+    exoskeleton.anterior.K0 = 7 N/mm
+  )");
+  // Order matters: `muscles = S1` after the block replaced all four muscles...
+  const PamCoefficients s1 = *pamCoefficientSet("S1");
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.anterior.F0_N, s1.F0_N);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.posterior.F1_N_per_Pa, s1.F1_N_per_Pa);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.posterior.K0_N_per_m, s1.K0_N_per_m);
+  // ... and the last line changed one coefficient of the anterior muscles only.
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.anterior.K0_N_per_m, 7000.0);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.anterior.K0_N_per_m, 7000.0);
+  EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.posterior.K0_N_per_m, s1.K0_N_per_m);
+
+  const Scenario t = only(R"(
+    exoskeleton.hip.anterior {
+      K0 = 5.71 N/mm  K1 = 0.0307 N/mm/kPa  B0i = 1.01 N*s/mm  B1i = 0.00691 N*s/mm/kPa
+      B0d = 0.60 N*s/mm  B1d = -0.000803 N*s/mm/kPa  F0 = 179.2 N  F1 = 1.39 N/kPa
+    }
+  )");
+  const PamCoefficients ideal = *pamCoefficientSet("ideal");
+  const PamCoefficients& a = t.exoskeleton.actuators.hip.anterior;
+  EXPECT_NEAR(a.K0_N_per_m, ideal.K0_N_per_m, 1e-9 * ideal.K0_N_per_m);
+  EXPECT_NEAR(a.K1_N_per_m_Pa, ideal.K1_N_per_m_Pa, 1e-9 * ideal.K1_N_per_m_Pa);
+  EXPECT_NEAR(a.B0i_Ns_per_m, ideal.B0i_Ns_per_m, 1e-9 * ideal.B0i_Ns_per_m);
+  EXPECT_NEAR(a.B1i_Ns_per_m_Pa, ideal.B1i_Ns_per_m_Pa, 1e-9 * ideal.B1i_Ns_per_m_Pa);
+  EXPECT_NEAR(a.B0d_Ns_per_m, ideal.B0d_Ns_per_m, 1e-9 * ideal.B0d_Ns_per_m);
+  EXPECT_NEAR(a.B1d_Ns_per_m_Pa, ideal.B1d_Ns_per_m_Pa, 1e-9 * std::abs(ideal.B1d_Ns_per_m_Pa));
+  EXPECT_NEAR(a.F0_N, ideal.F0_N, 1e-9 * ideal.F0_N);
+  EXPECT_NEAR(a.F1_N_per_Pa, ideal.F1_N_per_Pa, 1e-9 * ideal.F1_N_per_Pa);
+  EXPECT_LT(a.B1d_Ns_per_m_Pa, 0.0);  // the source's sign is kept
+}
+
+TEST(Units, WrongDimensionIsAnError) {
+  const LoadResult r = loadText("gait { frequency = 0.2 s }");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.formattedDiagnostics().find("expected a frequency (Hz) for 'frequency', got 's'"), std::string::npos);
+  // Compound units are checked as a whole: N*m is a torque, not a force.
+  EXPECT_FALSE(loadText("load.constant = 3 N*m").ok());
+  EXPECT_TRUE(loadText("load.constant = 3 kg*m/s^2").ok());
+  // A bad value leaves the default in place and is reported.
+  EXPECT_FALSE(loadText("subject.mass = 1.7 m").ok());
+}
+
+TEST(Units, RatedLoadFollowsTheSubject) {
+  // SPEC section 6: 0.5 * 0.161 * m * 10 m/s^2 = 64.4 N at 80 kg, whatever
+  // order subject and load are written in.
+  const Scenario s = only("load { ramp = 0 N -> rated over 10 s }\nsubject.mass = 80 kg");
+  EXPECT_EQ(s.load.kind, LoadKind::Ramp);
+  EXPECT_NEAR(s.load.ramp_to_N, 64.4, 1e-9);
+  EXPECT_DOUBLE_EQ(s.load.ramp_from_N, 0.0);
+  EXPECT_DOUBLE_EQ(s.load.ramp_duration_s, 10.0);
+  const Scenario c = only("subject.mass = 60 kg\nload = rated");
+  EXPECT_EQ(c.load.kind, LoadKind::Constant);
+  EXPECT_NEAR(c.load.constant_N, 48.3, 1e-9);
+}
+
+TEST(Units, LoadForms) {
+  const Scenario steps = only("subject.mass = 60 kg\nload { steps = [10 N at 0 s, 20 N at 30 s, rated at 60 s]  at = 30 cm }");
+  ASSERT_EQ(steps.load.kind, LoadKind::Steps);
+  ASSERT_EQ(steps.load.steps.size(), 3u);
+  EXPECT_DOUBLE_EQ(steps.load.steps[1].start_time_s, 30.0);
+  EXPECT_DOUBLE_EQ(steps.load.steps[1].force_N, 20.0);
+  EXPECT_NEAR(steps.load.steps[2].force_N, 48.3, 1e-9);
+  EXPECT_DOUBLE_EQ(steps.load.distance_from_knee_m, 0.30);
+
+  const Scenario constant = only("load = 20 N");
+  EXPECT_EQ(constant.load.kind, LoadKind::Constant);
+  EXPECT_DOUBLE_EQ(constant.load.constant_N, 20.0);
+  EXPECT_LT(constant.load.distance_from_knee_m, 0.0);  // the ankle by default
+
+  const Scenario ramp = only("load = 0 N -> 75.44 N over 15 s\nload.at = shank.ankle");
+  EXPECT_EQ(ramp.load.kind, LoadKind::Ramp);
+  EXPECT_DOUBLE_EQ(ramp.load.magnitude_N(7.5), 37.72);
+  EXPECT_LT(ramp.load.distance_from_knee_m, 0.0);
+
+  EXPECT_EQ(only("load = none").load.kind, LoadKind::None);
+}
+
+}  // namespace
+}  // namespace rehab::dsl
