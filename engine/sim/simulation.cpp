@@ -148,6 +148,13 @@ class ClosedLoop {
     in.reference_next = reference_.at(j, t + Ts_);
     in.reference_after_next = reference_.at(j, t + 2.0 * Ts_);
     in.lambda_nominal = nominalInputGain(j, both);
+    if (!(in.lambda_nominal > 0.0)) {
+      // dT/d(dP) = n [2 F1 - 2 K1 y0 - (B1_a - B1_p) R th'] R changes sign
+      // only at joint speeds no gait reaches (over 10 rad/s): the run has
+      // left the physical region.
+      throw SimulationDiverged(t, std::string(name(j)) + " velocity [deg/s] (muscle input gain no longer positive)",
+                               measured.velocity_rad_s * units::kRadToDeg);
+    }
     in.zeta_model_rad_s2 = nominalDriftAcceleration(j, both);
     in.command_min_Pa = limits_[j].min_Pa;
     in.command_max_Pa = limits_[j].max_Pa;

@@ -29,7 +29,7 @@ Vec4 restPressures(const Scenario& s) {
 }
 
 TEST(ExoPlant, MassMatrixEqualsClosedForm) {
-  for (Setup setup : {Setup::Bench, Setup::Worn}) {
+  for (rehab::Setup setup : {rehab::Setup::Bench, rehab::Setup::Worn}) {
     Scenario s = wornScenario();
     s.exoskeleton.setup = setup;
     ExoPlant plant(s, restPressures(s));

@@ -1,4 +1,6 @@
 // PAM force (SPEC section 2) against hand-computed values.
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "engine/model/pam_coefficients.h"
