@@ -12,7 +12,7 @@ struct SimulationSettings {
   // integrator takes that many equal steps per sample (cost independent of the
   // motion); with 0 it controls its error to `accuracy`. The default and its
   // measured accuracy: engine/sim/README.md and bench/RESULTS.md.
-  IntegratorKind integrator = IntegratorKind::RungeKuttaMerson;
+  IntegratorKind integrator = IntegratorKind::RungeKutta3;
   int fixed_steps_per_sample = 1;
   double accuracy = 1.0e-5;      // relative accuracy when error-controlled
   // Evaluation window for the metrics; [0, 0] means the whole run.

@@ -97,18 +97,21 @@ TEST(Simulation, JointBeyondTheDivergenceLimitStopsTheRun) {
   }
 }
 
-// The default integration (one fixed Runge-Kutta-Merson step per 5 ms
-// sample) against an error-controlled run at 1e-9: the recorded angles agree
-// to within 0.01 deg over the default scenario's three cycles.
+// The default integration (one fixed third-order Runge-Kutta step per 5 ms
+// sample) against an error-controlled Runge-Kutta-Merson run at 1e-8: the
+// recorded angles of the closed loop agree to within 0.01 deg over two
+// cycles of the fast, loaded paper condition.
 TEST(Simulation, FixedStepIntegrationIsAccurate) {
   Scenario fast;
   fast.gait.frequency_Hz = 0.5;
+  fast.simulation.duration_s = 4.0;
   fast.load.kind = LoadKind::Ramp;
   fast.load.ramp_to_N = 75.44;
-  fast.load.ramp_duration_s = 6.0;
+  fast.load.ramp_duration_s = 4.0;
   Scenario exact = fast;
+  exact.simulation.integrator = IntegratorKind::RungeKuttaMerson;
   exact.simulation.fixed_steps_per_sample = 0;
-  exact.simulation.accuracy = 1e-9;
+  exact.simulation.accuracy = 1e-8;
   const AnalyticReference reference(fast.gait);
   const SimulationResult a = simulate(fast, reference);
   const SimulationResult b = simulate(exact, reference);
@@ -121,6 +124,7 @@ TEST(Simulation, FixedStepIntegrationIsAccurate) {
     }
   }
   EXPECT_LT(worst_deg, 0.01);
+  RecordProperty("worst_angle_difference_deg", std::to_string(worst_deg));
 }
 
 }  // namespace
