@@ -1,18 +1,95 @@
-// Placeholder until this command is implemented (see its issue).
+// `rehabsim render RUN_DIR`: draws an existing run folder (timeseries.csv,
+// run.json, metrics.json, optional scenario.rehab) into plots, frames and a
+// report beside its files.
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <memory>
+#include <sstream>
 
 #include "app/commands.h"
+#include "io/run_files.h"
+#include "io/staged_output.h"
+#include "render/run_visuals.h"
 
 namespace rehab::app {
 
+namespace {
+
+struct RenderOptions {
+  std::string folder;
+  bool frames = false;
+  bool plots = false;
+  bool report = false;
+  bool motion = false;
+  int width_px = 640;
+  int height_px = 480;
+  double frame_rate_Hz = 25.0;
+};
+
+std::string readTextIfPresent(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return {};
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int renderFolder(const RenderOptions& o) {
+  namespace fs = std::filesystem;
+  const fs::path folder = o.folder;
+  if (!fs::is_directory(folder)) {
+    std::cerr << o.folder << ": error: not a run folder (no such directory)\n";
+    return kExitFailure;
+  }
+  render::RunVisualsInput in;
+  try {
+    in.record = io::readRunFolder(folder);
+    in.metrics = io::readMetricsJson(folder / "metrics.json");
+  } catch (const std::exception& e) {
+    std::cerr << e.what() << "\n";
+    return kExitFailure;
+  }
+  if (in.record.samples.empty()) {
+    std::cerr << (folder / "timeseries.csv").string() << ": error: no samples to draw\n";
+    return kExitFailure;
+  }
+  in.scenario_text = readTextIfPresent(folder / "scenario.rehab");
+  // Without any of the flags, everything but the OpenSim files.
+  const bool any = o.frames || o.plots || o.report || o.motion;
+  in.output.frames = any ? o.frames : true;
+  in.output.plots = any ? o.plots : true;
+  in.output.report = any ? o.report : true;
+  in.output.motion = o.motion;
+  in.output.frame_width_px = o.width_px;
+  in.output.frame_height_px = o.height_px;
+  in.output.frame_rate_Hz = o.frame_rate_Hz;
+
+  io::StagedOutput out(folder);
+  const render::VisualsSummary summary = render::writeRunVisuals(in, out);
+  out.commit();
+  std::cout << "rendered " << folder.string() << ": " << summary.files.size() << " files";
+  if (summary.frame_count > 0) std::cout << ", " << summary.frame_count << " frames";
+  if (summary.movie) std::cout << ", movie.mp4";
+  std::cout << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
 void addRenderCommand(CLI::App& root, Action& action) {
-  CLI::App* sub = root.add_subcommand("render", "(not yet available)");
-  sub->callback([&action] {
-    action = [] {
-      std::cerr << "rehabsim render: not yet available in this build\n";
-      return kExitFailure;
-    };
-  });
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* sub = root.add_subcommand("render", "Draw plots, frames and a report of an existing run folder");
+  sub->add_option("RUN_DIR", options->folder, "Run folder (timeseries.csv, run.json, metrics.json)")->required();
+  sub->add_flag("--frames", options->frames, "PNG frames (and movie.mp4 when ffmpeg is on PATH)");
+  sub->add_flag("--plots", options->plots, "PNG and SVG plots in plots/");
+  sub->add_flag("--report", options->report, "report.html");
+  sub->add_flag("--motion", options->motion, "OpenSim motion.mot and pressures.sto");
+  sub->add_option("--width", options->width_px, "Frame width [px]")->check(CLI::Range(16, 8192));
+  sub->add_option("--height", options->height_px, "Frame height [px]")->check(CLI::Range(16, 8192));
+  sub->add_option("--fps", options->frame_rate_Hz, "Frame rate [Hz]")->check(CLI::Range(0.01, 1000.0));
+  sub->footer("Without --frames, --plots, --report or --motion: frames, plots and the report.");
+  sub->callback([&action, options] { action = [options] { return renderFolder(*options); }; });
 }
 
 }  // namespace rehab::app

@@ -1,0 +1,27 @@
+#pragma once
+#include <string>
+
+#include "engine/model/run_record.h"
+
+namespace rehab::io {
+
+// OpenSim files of a recorded run, one row per control sample, tab-separated,
+// after a header ending in "endheader" (OpenSim's Storage format):
+//
+//   motion.mot     time [s], hip_flexion_r, knee_angle_r in degrees
+//                  (inDegrees=yes). The coordinate names and signs are those
+//                  of OpenSim's gait2392 / gait10dof18musc models, which match
+//                  SPEC section 1: hip flexion positive, knee_angle_r 0 when
+//                  straight and negative in flexion. The angles are the plant's
+//                  true angles; OpenSim tools can animate a model with them.
+//   pressures.sto  time [s], per joint the anterior / posterior pressures and
+//                  the command [Pa], the muscle torque and the available
+//                  torque envelope [N m], and the load [N] (inDegrees=no; SI,
+//                  as OpenSim expects).
+std::string motionMot(const RunRecord& record);
+std::string pressuresSto(const RunRecord& record);
+
+constexpr const char* kMotionFileName = "motion.mot";
+constexpr const char* kPressuresFileName = "pressures.sto";
+
+}  // namespace rehab::io

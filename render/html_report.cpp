@@ -1,0 +1,183 @@
+#include "render/html_report.h"
+
+#include <cstdio>
+
+#include "render/base64.h"
+
+namespace rehab::render {
+
+namespace {
+
+const char* kStyle = R"(
+body { font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; color: #1a1a1a; margin: 0 auto;
+       max-width: 1000px; padding: 1.5em 2em 3em; line-height: 1.4; }
+h1 { font-size: 1.6em; margin-bottom: 0.2em; }
+h2 { font-size: 1.2em; border-bottom: 1px solid #ccc; padding-bottom: 0.2em; margin-top: 1.8em; }
+p.meta, p.note { color: #555; font-size: 0.9em; }
+table { border-collapse: collapse; font-size: 0.92em; margin: 0.5em 0; }
+th, td { padding: 0.3em 0.8em; border-bottom: 1px solid #ddd; }
+thead th { border-bottom: 2px solid #444; text-align: right; }
+thead th:first-child, tbody th { text-align: left; }
+td { text-align: right; font-variant-numeric: tabular-nums; }
+figure { margin: 1em 0; }
+figure img { max-width: 100%; border: 1px solid #eee; }
+figcaption { font-size: 0.88em; color: #444; }
+.strip { display: flex; flex-wrap: wrap; gap: 6px; }
+.strip figure { margin: 0; width: calc(33.3% - 6px); }
+.strip img { width: 100%; }
+pre { background: #f6f6f4; border: 1px solid #e2e2dc; padding: 0.8em; overflow-x: auto; font-size: 0.85em; }
+a { color: #0062a3; }
+)";
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+std::string head(const std::string& title) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + htmlEscaped(title) +
+         "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n";
+}
+
+std::string pngDataUri(const std::vector<std::uint8_t>& png) { return "data:image/png;base64," + base64(png); }
+
+std::string cell(const std::string& key, const std::string& text) {
+  return "<td data-metric=\"" + htmlEscaped(key) + "\">" + htmlEscaped(text) + "</td>";
+}
+
+// The per-joint metrics table. `prefix` goes before each data-metric key.
+std::string metricsTable(const RunMetrics& m) {
+  std::string h = "<table class=\"metrics\">\n<thead><tr><th>joint</th><th>RMSE [deg]</th><th>ISE [deg\u00b2 s]</th>"
+                  "<th>IAE [deg s]</th><th>max |e| [deg]</th><th>settling time [s]</th><th>chattering [kPa/s]</th>"
+                  "<th>worst torque fraction</th></tr></thead>\n<tbody>\n";
+  for (Joint j : kJoints) {
+    const JointMetrics& x = m.joint[j];
+    const std::string k = std::string(name(j)) + ".";
+    h += "<tr><th>" + std::string(name(j)) + "</th>";
+    h += cell(k + "rmse_deg", formatMetric(x.rmse_deg));
+    h += cell(k + "ise_deg2_s", formatMetric(x.ise_deg2_s));
+    h += cell(k + "iae_deg_s", formatMetric(x.iae_deg_s));
+    h += cell(k + "max_abs_error_deg", formatMetric(x.max_abs_error_deg));
+    h += cell(k + "settling_time_s", formatSettlingTime(x.settling_time_s));
+    h += cell(k + "chattering_kPa_per_s", formatMetric(x.chattering_kPa_per_s));
+    h += cell(k + "worst_torque_fraction", formatMetric(x.worst_torque_fraction));
+    h += "</tr>\n";
+  }
+  return h + "</tbody>\n</table>\n";
+}
+
+std::string figures(const std::vector<ReportImage>& plots) {
+  std::string h;
+  for (const ReportImage& p : plots) {
+    h += "<figure><img src=\"" + pngDataUri(p.png) + "\" alt=\"" + htmlEscaped(p.caption) + "\"><figcaption>" +
+         htmlEscaped(p.caption);
+    if (!p.svg_link.empty()) h += " <a href=\"" + htmlEscaped(p.svg_link) + "\">SVG</a>";
+    h += "</figcaption></figure>\n";
+  }
+  return h;
+}
+
+const char* kPrecisionNote =
+    "<p class=\"note\">Values from metrics.json, printed to 4 significant digits. ISE and IAE are sums over "
+    "the samples times the sample time; chattering is the summed change of the control input per second "
+    "(SPEC section 10). Worst torque fraction: largest required / available torque.</p>\n";
+
+}  // namespace
+
+std::string formatMetric(double value) { return format("%.4g", value); }
+
+std::string formatSettlingTime(double value_s) { return value_s < 0.0 ? "never" : formatMetric(value_s); }
+
+std::string htmlEscaped(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string runReportHtml(const RunReport& r) {
+  std::string h = head("rehabsim: " + r.title);
+  h += "<h1>" + htmlEscaped(r.title) + "</h1>\n";
+  h += "<p class=\"meta\">" + format("%.3f", r.duration_s) + " s simulated, " + std::to_string(r.sample_count) +
+       " samples at Ts = " + format("%.4g", r.sample_time_s * 1000.0) + " ms; metrics over " +
+       format("%.4g", r.metrics.window_start_s) + "\u2013" + format("%.4g", r.metrics.window_end_s) +
+       " s, settling band \u00b1" + format("%.4g", r.metrics.settling_band_deg) + " deg.</p>\n";
+
+  h += "<h2>Tracking metrics</h2>\n" + metricsTable(r.metrics) + kPrecisionNote;
+
+  h += "<h2>Reference fit</h2>\n";
+  if (r.fit_summary.empty()) {
+    h += "<p class=\"note\">No fit summary for this run.</p>\n";
+  } else {
+    h += "<table class=\"fit\">\n<tbody>\n";
+    for (const FitSummaryRow& row : r.fit_summary)
+      h += "<tr><th>" + htmlEscaped(row.label) + "</th><td>" + htmlEscaped(row.value) + "</td></tr>\n";
+    h += "</tbody>\n</table>\n";
+  }
+
+  if (!r.plots.empty()) h += "<h2>Plots</h2>\n" + figures(r.plots);
+
+  if (!r.frames.empty()) {
+    h += "<h2>Frames</h2>\n<p class=\"note\">The leg and exoskeleton at evenly spaced instants; the green "
+         "silhouette is the reference pose, muscle colour the pressure.</p>\n<div class=\"strip\">\n";
+    for (const ReportFrame& f : r.frames) {
+      const std::string label = "t = " + format("%.2f", f.time_s) + " s";
+      h += "<figure><img src=\"" + pngDataUri(f.png) + "\" alt=\"frame at " + label + "\"><figcaption>" + label +
+           "</figcaption></figure>\n";
+    }
+    h += "</div>\n";
+  }
+
+  h += "<h2>Scenario</h2>\n<pre>" + htmlEscaped(r.scenario_text) + "</pre>\n";
+  if (!r.files.empty()) {
+    h += "<h2>Files</h2>\n<ul>\n";
+    for (const std::string& f : r.files) h += "<li><a href=\"" + htmlEscaped(f) + "\">" + htmlEscaped(f) + "</a></li>\n";
+    h += "</ul>\n";
+  }
+  return h + "</body>\n</html>\n";
+}
+
+std::string batchReportHtml(const BatchReport& r) {
+  std::string h = head("rehabsim: " + r.title);
+  h += "<h1>" + htmlEscaped(r.title) + "</h1>\n<p class=\"meta\">" + std::to_string(r.runs.size()) + " runs.</p>\n";
+  h += "<h2>Runs</h2>\n<table class=\"metrics\">\n<thead><tr><th>run</th><th>controller</th><th>condition</th>";
+  for (Joint j : kJoints) {
+    const std::string n = name(j);
+    h += "<th>" + n + " RMSE [deg]</th><th>" + n + " max |e| [deg]</th><th>" + n + " IAE [deg s]</th><th>" + n +
+         " chattering [kPa/s]</th>";
+  }
+  h += "</tr></thead>\n<tbody>\n";
+  for (const BatchRunSummary& run : r.runs) {
+    h += "<tr><th>";
+    h += run.report_link.empty() ? htmlEscaped(run.run_name)
+                                 : "<a href=\"" + htmlEscaped(run.report_link) + "\">" + htmlEscaped(run.run_name) + "</a>";
+    h += "</th><td style=\"text-align:left\">" + htmlEscaped(run.controller) + "</td><td style=\"text-align:left\">" +
+         htmlEscaped(run.condition) + "</td>";
+    for (Joint j : kJoints) {
+      const JointMetrics& x = run.metrics.joint[j];
+      const std::string k = run.run_name + "/" + name(j) + ".";
+      h += cell(k + "rmse_deg", formatMetric(x.rmse_deg));
+      h += cell(k + "max_abs_error_deg", formatMetric(x.max_abs_error_deg));
+      h += cell(k + "iae_deg_s", formatMetric(x.iae_deg_s));
+      h += cell(k + "chattering_kPa_per_s", formatMetric(x.chattering_kPa_per_s));
+    }
+    h += "</tr>\n";
+  }
+  h += "</tbody>\n</table>\n";
+  h += "<p class=\"note\">Values from each run's metrics.json, printed to 4 significant digits.</p>\n";
+  if (!r.plots.empty()) h += "<h2>Plots</h2>\n" + figures(r.plots);
+  if (!r.batch_text.empty()) h += "<h2>Batch</h2>\n<pre>" + htmlEscaped(r.batch_text) + "</pre>\n";
+  return h + "</body>\n</html>\n";
+}
+
+}  // namespace rehab::render

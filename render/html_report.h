@@ -1,0 +1,64 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/model/metrics.h"
+#include "render/batch_summary.h"
+
+namespace rehab::render {
+
+// The numbers of the report's tables are the RunMetrics (the values written
+// to metrics.json) printed with printf's "%.4g": 4 significant digits. Each
+// table cell carries data-metric="<joint>.<metrics.json key>" (batch report:
+// "<run>/<joint>.<key>") so that it can be checked against the file.
+constexpr int kReportSignificantDigits = 4;
+std::string formatMetric(double value);
+// Settling time: "never" for the -1 of a run that does not settle.
+std::string formatSettlingTime(double value_s);
+
+std::string htmlEscaped(const std::string& text);
+
+struct FitSummaryRow {
+  std::string label;
+  std::string value;
+};
+
+// An image embedded in the report as a data: URI, with optional links to
+// files beside the report (e.g. the SVG of a plot).
+struct ReportImage {
+  std::string caption;
+  std::vector<std::uint8_t> png;
+  std::string svg_link;
+};
+
+struct ReportFrame {
+  double time_s = 0.0;
+  std::vector<std::uint8_t> png;
+};
+
+struct RunReport {
+  std::string title;
+  std::string scenario_text;
+  std::vector<FitSummaryRow> fit_summary;
+  RunMetrics metrics;
+  double duration_s = 0.0;
+  std::size_t sample_count = 0;
+  double sample_time_s = 0.0;
+  std::vector<ReportImage> plots;
+  std::vector<ReportFrame> frames;
+  std::vector<std::string> files;  // other files of the run folder, linked
+};
+
+// A single, self-contained HTML page (no script, no external resource).
+std::string runReportHtml(const RunReport& report);
+
+struct BatchReport {
+  std::string title;
+  std::string batch_text;   // the batch description, shown verbatim
+  std::vector<BatchRunSummary> runs;
+  std::vector<ReportImage> plots;
+};
+std::string batchReportHtml(const BatchReport& report);
+
+}  // namespace rehab::render

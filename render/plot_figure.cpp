@@ -1,0 +1,356 @@
+#include "render/plot_figure.h"
+
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "render/plot_ticks.h"
+
+namespace rehab::render {
+
+namespace {
+
+constexpr double kFont_pt = 8.5;
+constexpr double kTitleFont_pt = 9.0;
+// Margins of a panel's plot area inside its cell, in points.
+constexpr double kLeft = 50.0, kRight = 10.0, kTop = 24.0, kBottom = 32.0;
+
+struct Range {
+  double low = std::numeric_limits<double>::infinity();
+  double high = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    low = std::min(low, v);
+    high = std::max(high, v);
+  }
+};
+
+struct Area {
+  double x, y, w, h;  // plot area in points, y down
+};
+
+struct Mapping {
+  Area a;
+  double x0, x1, y0, y1;
+  double px(double x) const { return a.x + (x - x0) / (x1 - x0) * a.w; }
+  double py(double y) const { return a.y + a.h - (y - y0) / (y1 - y0) * a.h; }
+};
+
+void setColour(cairo_t* cr, Rgb c, double alpha = 1.0) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
+
+void font(cairo_t* cr, double size, bool bold = false) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+}
+
+double textWidth(cairo_t* cr, const std::string& s) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+// Text anchored at (x, y): align 0 left, 0.5 centre, 1 right; y is the baseline.
+void text(cairo_t* cr, double x, double y, const std::string& s, double align = 0.0) {
+  cairo_move_to(cr, x - align * textWidth(cr, s), y);
+  cairo_show_text(cr, s.c_str());
+}
+
+void dash(cairo_t* cr, bool on) {
+  if (on) {
+    const double pattern[] = {4.0, 2.5};
+    cairo_set_dash(cr, pattern, 2, 0);
+  } else {
+    cairo_set_dash(cr, nullptr, 0, 0);
+  }
+}
+
+void dataRanges(const Panel& p, Range& xr, Range& yr) {
+  for (const LineSeries& l : p.lines) {
+    for (double v : l.x) xr.add(v);
+    for (double v : l.y) yr.add(v);
+  }
+  for (const BandSeries& b : p.bands) {
+    for (double v : b.x) xr.add(v);
+    for (double v : b.lower) yr.add(v);
+    for (double v : b.upper) yr.add(v);
+  }
+  for (const ReferenceLine& r : p.reference_lines) yr.add(r.y);
+  for (std::size_t s = 0; s < p.bars.value.size(); ++s) {
+    for (std::size_t c = 0; c < p.bars.value[s].size(); ++c) {
+      yr.add(p.bars.value[s][c]);
+      if (s < p.bars.high.size() && c < p.bars.high[s].size()) yr.add(p.bars.high[s][c]);
+      if (s < p.bars.low.size() && c < p.bars.low[s].size()) yr.add(p.bars.low[s][c]);
+    }
+  }
+  if (p.y_from_zero) yr.add(0.0);
+}
+
+// Polyline, skipping points that fall on the same device half-pixel as the
+// last drawn one (a 3000-sample run has ~10 samples per pixel), but keeping
+// the extremes of each such run so that peaks survive.
+void polyline(cairo_t* cr, const Mapping& m, const std::vector<double>& x, const std::vector<double>& y) {
+  const std::size_t n = std::min(x.size(), y.size());
+  bool started = false;
+  double last_px = -1e9, lo = 0, hi = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
+      started = false;
+      continue;
+    }
+    const double px = m.px(x[i]), py = m.py(y[i]);
+    if (!started) {
+      cairo_move_to(cr, px, py);
+      started = true;
+      last_px = px;
+      lo = hi = py;
+      continue;
+    }
+    if (px - last_px < 0.5 && i + 1 < n) {
+      if (py < lo) {
+        lo = py;
+        cairo_line_to(cr, px, py);
+      } else if (py > hi) {
+        hi = py;
+        cairo_line_to(cr, px, py);
+      }
+      continue;
+    }
+    cairo_line_to(cr, px, py);
+    last_px = px;
+    lo = hi = py;
+  }
+}
+
+void drawBars(cairo_t* cr, const Mapping& m, const BarGroups& b) {
+  const std::size_t groups = b.categories.size();
+  const std::size_t series = std::max<std::size_t>(1, b.series.size());
+  const double group_w = m.a.w / groups;
+  const double bar_w = 0.78 * group_w / series;
+  for (std::size_t s = 0; s < b.value.size(); ++s) {
+    for (std::size_t c = 0; c < groups && c < b.value[s].size(); ++c) {
+      const double v = b.value[s][c];
+      if (!std::isfinite(v)) continue;
+      const double x = m.a.x + c * group_w + 0.11 * group_w + s * bar_w;
+      const double y_base = m.py(std::max(m.y0, 0.0));
+      cairo_rectangle(cr, x, m.py(v), bar_w * 0.92, y_base - m.py(v));
+      setColour(cr, s < b.colours.size() ? b.colours[s] : Rgb{0.3, 0.3, 0.3});
+      cairo_fill_preserve(cr);
+      cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+      cairo_set_line_width(cr, 0.5);
+      cairo_stroke(cr);
+      if (s < b.low.size() && c < b.low[s].size() && s < b.high.size() && c < b.high[s].size() &&
+          b.high[s][c] > b.low[s][c]) {
+        const double cx = x + bar_w * 0.46;
+        cairo_set_line_width(cr, 0.8);
+        cairo_move_to(cr, cx, m.py(b.low[s][c]));
+        cairo_line_to(cr, cx, m.py(b.high[s][c]));
+        for (double end : {b.low[s][c], b.high[s][c]}) {
+          cairo_move_to(cr, cx - 0.18 * bar_w, m.py(end));
+          cairo_line_to(cr, cx + 0.18 * bar_w, m.py(end));
+        }
+        cairo_stroke(cr);
+      }
+    }
+  }
+  // Category labels under the axis.
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  font(cr, kFont_pt);
+  for (std::size_t c = 0; c < groups; ++c) {
+    text(cr, m.a.x + (c + 0.5) * group_w, m.a.y + m.a.h + 11.0, b.categories[c], 0.5);
+  }
+}
+
+struct LegendEntry {
+  std::string label;
+  Rgb colour;
+  enum Kind { Line, Dashed, Patch } kind;
+};
+
+void drawLegend(cairo_t* cr, const std::vector<LegendEntry>& entries, double right_x, double baseline) {
+  font(cr, kFont_pt - 0.5);
+  const double swatch = 14.0, gap = 4.0, spacing = 10.0;
+  double width = 0;
+  for (const LegendEntry& e : entries) width += swatch + gap + textWidth(cr, e.label) + spacing;
+  double x = right_x - width + spacing;
+  for (const LegendEntry& e : entries) {
+    if (e.kind == LegendEntry::Patch) {
+      cairo_rectangle(cr, x, baseline - 6.5, swatch, 7.0);
+      setColour(cr, e.colour, 0.45);
+      cairo_fill(cr);
+    } else {
+      cairo_move_to(cr, x, baseline - 3.0);
+      cairo_line_to(cr, x + swatch, baseline - 3.0);
+      setColour(cr, e.colour);
+      cairo_set_line_width(cr, 1.4);
+      dash(cr, e.kind == LegendEntry::Dashed);
+      cairo_stroke(cr);
+      dash(cr, false);
+    }
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    text(cr, x + swatch + gap, baseline, e.label);
+    x += swatch + gap + textWidth(cr, e.label) + spacing;
+  }
+}
+
+void drawPanel(cairo_t* cr, const Panel& p, Area cell) {
+  const Area a{cell.x + kLeft, cell.y + kTop, cell.w - kLeft - kRight, cell.h - kTop - kBottom};
+  const bool categorical = !p.bars.categories.empty();
+  Range xr, yr;
+  dataRanges(p, xr, yr);
+  double x0 = xr.low, x1 = xr.high, y0 = yr.low, y1 = yr.high;
+  if (!(x1 > x0)) paddedRange(x0, x1, 0.0);
+  paddedRange(y0, y1, 0.06);
+  if (p.y_from_zero && yr.low >= 0.0) y0 = 0.0;
+  if (categorical) {
+    x0 = 0.0;
+    x1 = 1.0;
+  }
+  const Mapping m{a, x0, x1, y0, y1};
+  const Ticks xt = niceTicks(x0, x1, 8), yt = niceTicks(y0, y1, 5);
+
+  // Light grid at the y ticks, then the data clipped to the plot area.
+  cairo_set_line_width(cr, 0.4);
+  cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
+  for (double v : yt.values) {
+    cairo_move_to(cr, a.x, m.py(v));
+    cairo_line_to(cr, a.x + a.w, m.py(v));
+  }
+  cairo_stroke(cr);
+
+  cairo_save(cr);
+  cairo_rectangle(cr, a.x, a.y, a.w, a.h);
+  cairo_clip(cr);
+  for (const BandSeries& b : p.bands) {
+    const std::size_t n = std::min({b.x.size(), b.lower.size(), b.upper.size()});
+    if (n < 2) continue;
+    cairo_move_to(cr, m.px(b.x[0]), m.py(b.upper[0]));
+    for (std::size_t i = 1; i < n; ++i) cairo_line_to(cr, m.px(b.x[i]), m.py(b.upper[i]));
+    for (std::size_t i = n; i-- > 0;) cairo_line_to(cr, m.px(b.x[i]), m.py(b.lower[i]));
+    cairo_close_path(cr);
+    setColour(cr, b.colour, b.alpha);
+    cairo_fill(cr);
+  }
+  for (const ReferenceLine& r : p.reference_lines) {
+    cairo_move_to(cr, a.x, m.py(r.y));
+    cairo_line_to(cr, a.x + a.w, m.py(r.y));
+    setColour(cr, r.colour);
+    cairo_set_line_width(cr, 0.8);
+    dash(cr, r.dashed);
+    cairo_stroke(cr);
+    dash(cr, false);
+  }
+  if (categorical) drawBars(cr, m, p.bars);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const LineSeries& l : p.lines) {
+    polyline(cr, m, l.x, l.y);
+    setColour(cr, l.colour);
+    cairo_set_line_width(cr, l.width_pt);
+    dash(cr, l.dashed);
+    cairo_stroke(cr);
+    dash(cr, false);
+  }
+  cairo_restore(cr);
+
+  // Axes box and ticks.
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_line_width(cr, 0.7);
+  cairo_rectangle(cr, a.x, a.y, a.w, a.h);
+  cairo_stroke(cr);
+  font(cr, kFont_pt);
+  for (double v : yt.values) {
+    cairo_move_to(cr, a.x, m.py(v));
+    cairo_line_to(cr, a.x + 3.5, m.py(v));
+    cairo_stroke(cr);
+    text(cr, a.x - 3.5, m.py(v) + 3.0, tickLabel(v, yt.step), 1.0);
+  }
+  if (!categorical) {
+    for (double v : xt.values) {
+      cairo_move_to(cr, m.px(v), a.y + a.h);
+      cairo_line_to(cr, m.px(v), a.y + a.h - 3.5);
+      cairo_stroke(cr);
+      text(cr, m.px(v), a.y + a.h + 10.5, tickLabel(v, xt.step), 0.5);
+    }
+  }
+  if (!p.x_label.empty()) text(cr, a.x + a.w / 2, a.y + a.h + 23.0, p.x_label, 0.5);
+  if (!p.y_label.empty()) {
+    cairo_save(cr);
+    cairo_move_to(cr, cell.x + 12.0, a.y + a.h / 2 + textWidth(cr, p.y_label) / 2);
+    cairo_rotate(cr, -M_PI / 2);
+    cairo_show_text(cr, p.y_label.c_str());
+    cairo_restore(cr);
+  }
+  font(cr, kTitleFont_pt, true);
+  text(cr, a.x, a.y - 7.0, p.title);
+
+  std::vector<LegendEntry> legend;
+  for (const BandSeries& b : p.bands)
+    if (!b.label.empty()) legend.push_back({b.label, b.colour, LegendEntry::Patch});
+  for (const LineSeries& l : p.lines)
+    if (!l.label.empty()) legend.push_back({l.label, l.colour, l.dashed ? LegendEntry::Dashed : LegendEntry::Line});
+  for (const ReferenceLine& r : p.reference_lines)
+    if (!r.label.empty()) legend.push_back({r.label, r.colour, r.dashed ? LegendEntry::Dashed : LegendEntry::Line});
+  if (categorical)
+    for (std::size_t s = 0; s < p.bars.series.size(); ++s)
+      legend.push_back({p.bars.series[s], s < p.bars.colours.size() ? p.bars.colours[s] : Rgb{0.3, 0.3, 0.3},
+                        LegendEntry::Patch});
+  drawLegend(cr, legend, a.x + a.w, a.y - 7.0);
+}
+
+void drawFigure(cairo_t* cr, const Figure& f) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  const int rows = std::max(1, f.rows), columns = std::max(1, f.columns);
+  const double cell_w = f.width_pt / columns, cell_h = f.height_pt / rows;
+  for (std::size_t i = 0; i < f.panels.size() && static_cast<int>(i) < rows * columns; ++i) {
+    const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
+    drawPanel(cr, f.panels[i], {c * cell_w, r * cell_h, cell_w, cell_h});
+  }
+}
+
+cairo_status_t appendToVector(void* closure, const unsigned char* data, unsigned int length) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(closure);
+  out->insert(out->end(), data, data + length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+cairo_status_t appendToString(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> figurePng(const Figure& figure, double scale) {
+  const int w = static_cast<int>(std::ceil(figure.width_pt * scale));
+  const int h = static_cast<int>(std::ceil(figure.height_pt * scale));
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, scale, scale);
+  drawFigure(cr, figure);
+  cairo_destroy(cr);
+  std::vector<std::uint8_t> bytes;
+  const cairo_status_t status = cairo_surface_write_to_png_stream(surface, appendToVector, &bytes);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error(std::string("cairo PNG: ") + cairo_status_to_string(status));
+  return bytes;
+}
+
+std::string figureSvg(const Figure& figure) {
+  std::string svg;
+  cairo_surface_t* surface = cairo_svg_surface_create_for_stream(appendToString, &svg, figure.width_pt, figure.height_pt);
+  cairo_t* cr = cairo_create(surface);
+  drawFigure(cr, figure);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error(std::string("cairo SVG: ") + cairo_status_to_string(status));
+  return svg;
+}
+
+}  // namespace rehab::render

@@ -1,0 +1,50 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "engine/model/metrics.h"
+#include "engine/model/output_settings.h"
+#include "engine/model/run_record.h"
+#include "io/staged_output.h"
+#include "render/batch_summary.h"
+#include "render/html_report.h"
+
+namespace rehab::render {
+
+// Everything drawn from one recorded run.
+struct RunVisualsInput {
+  RunRecord record;
+  RunMetrics metrics;                     // the same values as metrics.json
+  std::string scenario_text;              // shown verbatim in the report
+  std::vector<FitSummaryRow> fit_summary; // may be empty
+  OutputSettings output;                  // uses motion, plots, report, frames and the frame size / rate
+};
+
+struct VisualsSummary {
+  std::vector<std::string> files;  // staged, relative to the output folder
+  std::size_t frame_count = 0;
+  bool movie = false;              // movie.mp4 was assembled (ffmpeg on PATH)
+};
+
+// Writes, through `out` (nothing appears before out.commit()), what
+// `in.output` asks for:
+//   motion        motion.mot, pressures.sto (io/motion_files.h)
+//   plots         plots/<name>.png and .svg (render/run_plots.h)
+//   frames        frames/frame_00000.png ... at frame_rate_Hz and the frame
+//                 size; movie.mp4 too when ffmpeg is on PATH
+//   report        report.html: self-contained, with the plots and a strip
+//                 of six frames embedded
+// Throws std::runtime_error when the record has no samples or a file cannot
+// be written, std::invalid_argument for a bad frame size or rate.
+VisualsSummary writeRunVisuals(const RunVisualsInput& in, io::StagedOutput& out);
+
+struct BatchVisualsInput {
+  std::string title;
+  std::string batch_text;
+  std::vector<BatchRunSummary> runs;
+};
+
+// plots/metrics_by_condition.{png,svg} and report.html of a batch, through `out`.
+VisualsSummary writeBatchVisuals(const BatchVisualsInput& in, io::StagedOutput& out);
+
+}  // namespace rehab::render
