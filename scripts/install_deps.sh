@@ -10,6 +10,7 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev
   clang libclang-rt-14-dev
+  chromium fonts-dejavu-core
 )
 if [ "${REHABSIM_WITH_BROWSER:-0}" = "1" ]; then packages+=(chromium); fi
 
