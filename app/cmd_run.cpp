@@ -25,10 +25,8 @@ void addRunCommand(CLI::App& root, Action& action) {
   sub->callback([&action, options, output, quiet] {
     action = [options, output, quiet]() -> int {
       ScenarioLoad load = loadScenario(*options);
-      if (!load.ok) {
-        std::cerr << load.error;
-        return kExitFailure;
-      }
+      std::cerr << load.error;
+      if (!load.ok) return kExitFailure;
       const Scenario& scenario = load.scenario;
       PipelineOptions pipeline;
       ProgressLine progress(std::cerr, scenario.name, !*quiet && isatty(STDERR_FILENO));

@@ -2,7 +2,8 @@
 
 #include <sstream>
 
-#include "engine/model/units.h"
+#include "dsl/embedded_default.h"
+#include "dsl/load_scenario.h"
 
 namespace rehab::app {
 
@@ -19,56 +20,57 @@ void addScenarioOptions(CLI::App& command, ScenarioOptions& o) {
 
 namespace {
 
-bool applyLoadOption(const std::string& text, LoadProfile& load, std::string& error) {
-  if (text.empty()) return true;
-  if (text == "none") {
-    load.kind = LoadKind::None;
-    return true;
+std::string number(double value) {
+  std::ostringstream text;
+  text.precision(12);
+  text << value;
+  return text.str();
+}
+
+// The shortcut options as scenario overrides, so that they are checked by
+// the scenario language like any --set.
+bool shortcutOverrides(const ScenarioOptions& o, std::vector<std::string>& overrides, std::string& error) {
+  if (!o.controller.empty()) overrides.push_back("controller.kind=" + o.controller);
+  if (o.frequency_Hz > 0.0) overrides.push_back("gait.frequency=" + number(o.frequency_Hz) + " Hz");
+  if (o.cycles > 0.0) overrides.push_back("gait.cycles=" + number(o.cycles));
+  if (o.duration_s > 0.0) overrides.push_back("simulation.duration=" + number(o.duration_s) + " s");
+  if (o.load.empty()) return true;
+  if (o.load == "none") {
+    overrides.push_back("load=none");
+  } else if (o.load == "ramp") {  // the paper's experiment (SPEC section 6)
+    overrides.push_back("load.ramp=0 N -> 75.44 N over 15 s");
+  } else if (o.load.rfind("constant:", 0) == 0) {
+    overrides.push_back("load.constant=" + o.load.substr(9) + " N");
+  } else {
+    error = "--load: expected none, ramp or constant:<force in N>, got '" + o.load + "'\n";
+    return false;
   }
-  if (text == "ramp") {  // the paper's experiment: 0 -> 75.44 N (SPEC section 6)
-    load.kind = LoadKind::Ramp;
-    load.ramp_from_N = 0.0;
-    load.ramp_to_N = 75.44;
-    load.ramp_duration_s = 15.0;
-    return true;
-  }
-  const std::string prefix = "constant:";
-  if (text.rfind(prefix, 0) == 0) {
-    try {
-      std::size_t used = 0;
-      const double value = std::stod(text.substr(prefix.size()), &used);
-      if (used == text.size() - prefix.size() && value >= 0.0 && value <= 500.0) {
-        load.kind = LoadKind::Constant;
-        load.constant_N = value;
-        return true;
-      }
-    } catch (const std::exception&) {
-    }
-  }
-  error = "--load: expected none, ramp or constant:<0..500 N>, got '" + text + "'\n";
-  return false;
+  return true;
 }
 
 }  // namespace
 
 ScenarioLoad loadScenario(const ScenarioOptions& o) {
   ScenarioLoad result;
-  Scenario& s = result.scenario;
-  if (!o.file.empty() || !o.sets.empty()) {
-    result.error = "scenario files and --set need the scenario language, not in this build\n";
+  dsl::LoadOptions options;
+  options.overrides = o.sets;
+  if (!shortcutOverrides(o, options.overrides, result.error)) return result;
+  const dsl::LoadResult loaded =
+      o.file.empty() ? dsl::loadScenarioText(dsl::embeddedDefaultScenario(), dsl::kEmbeddedDefaultName,
+                                             ".", options)
+                     : dsl::loadScenarioFile(o.file, options);
+  result.error = loaded.formattedDiagnostics();  // warnings too: the caller prints them
+  if (!loaded.ok()) return result;
+  if (loaded.runs.size() != 1) {
+    result.error += (o.file.empty() ? std::string(dsl::kEmbeddedDefaultName) : o.file) + ": expands to " +
+                    std::to_string(loaded.runs.size()) + " runs (sweeps or a protocol): use `rehabsim batch`\n";
     return result;
   }
-  s.name = "default";
-  if (!o.controller.empty()) {
-    s.controller.kind = o.controller == "smc" ? ControllerKind::Smc
-                        : o.controller == "pid" ? ControllerKind::Pid
-                                                : ControllerKind::Bsmc;
-    s.controller.gains = {defaultGains(s.controller.kind), defaultGains(s.controller.kind)};
+  if (!loaded.runs.front().valid) {
+    result.error += loaded.sources.format(loaded.runs.front().diagnostics);
+    return result;
   }
-  if (o.frequency_Hz > 0.0) s.gait.frequency_Hz = o.frequency_Hz;
-  if (o.cycles > 0.0) s.gait.cycles = o.cycles;
-  if (o.duration_s > 0.0) s.simulation.duration_s = o.duration_s;
-  if (!applyLoadOption(o.load, s.load, result.error)) return result;
+  result.scenario = loaded.runs.front().scenario;
   result.ok = true;
   return result;
 }

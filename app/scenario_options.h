@@ -25,7 +25,7 @@ void addScenarioOptions(CLI::App& command, ScenarioOptions& options);
 
 struct ScenarioLoad {
   bool ok = false;
-  std::string error;  // diagnostics, ready to print
+  std::string error;  // diagnostics (errors and warnings), ready to print
   Scenario scenario;
 };
 
