@@ -46,11 +46,12 @@ ControllerGains defaultGains(ControllerKind kind) {
       g.input_gain_scale = 1.5;
       break;
     case ControllerKind::Pid:
-      // Not in the paper. Chosen so that the loop is stable on the default
-      // exoskeleton: kp 200 kPa/rad, ki 200 kPa/(rad s), kd 10 kPa s/rad.
-      g.kp_Pa_per_rad = 2.0e5;
-      g.ki_Pa_per_rad_s = 2.0e5;
-      g.kd_Pa_s_per_rad = 1.0e4;
+      // Not in the paper. Same procedure over kp {0.5, 1, 2, 4} MPa/rad x
+      // ki {0, 1, 4} MPa/(rad s) x kd {0, 20, 50, 100} kPa s/rad: mean RMSE
+      // 1.6 deg, worst |e| 3.4 deg.
+      g.kp_Pa_per_rad = 2.0e6;
+      g.ki_Pa_per_rad_s = 4.0e6;
+      g.kd_Pa_s_per_rad = 5.0e4;
       break;
   }
   return g;
