@@ -44,7 +44,8 @@ TEST(MotionFiles, MotReadBackEqualsTheRecordedAngles) {
     // knee_angle_r keeps SPEC section 1's sign: negative in flexion.
     EXPECT_NEAR(t.rows[k][knee], s.joint.knee.angle_rad * units::kRadToDeg, 1e-8);
   }
-  EXPECT_LT(*std::min_element(t.column(knee).begin(), t.column(knee).end()), -30.0);
+  const std::vector<double> knee_deg = t.column(knee);
+  EXPECT_LT(*std::min_element(knee_deg.begin(), knee_deg.end()), -30.0);
 }
 
 TEST(MotionFiles, StoHoldsPressuresTorquesAndLoadInSi) {
