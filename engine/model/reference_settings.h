@@ -16,6 +16,10 @@ struct ReferenceSettings {
   PerJoint<double> max_acceleration_rad_s2{60.0, 80.0}; // assumed
   double torque_fraction_limit = 0.8;  // SPEC section 3: at most 80 % of available torque
   FeasibilityMode feasibility = FeasibilityMode::Strict;
+  // The fit may leave each mapped gait sample by at most this; beyond it the
+  // limits above have bent the gait, and the fit is infeasible (strict) or the
+  // amplitude is scaled down (relax). Assumed.
+  double max_sample_deviation_deg = 1.0;
 };
 
 }  // namespace rehab

@@ -1,0 +1,74 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/model/gait.h"
+#include "engine/model/joint.h"
+#include "engine/model/scenario.h"
+#include "engine/reference/reference.h"
+
+namespace rehab {
+
+// What the fit found, for reports.
+struct FitSummary {
+  PerJoint<double> residual_rms_deg;     // fitted curve vs the mapped (and scaled) gait samples
+  PerJoint<double> residual_max_deg;
+  // Torque margin: the worst fraction of the available torque the reference
+  // needs along one period (must stay <= torque_fraction_limit), and where.
+  PerJoint<double> torque_fraction;
+  PerJoint<double> torque_fraction_percent;
+  PerJoint<double> peak_velocity_deg_s;
+  PerJoint<double> peak_acceleration_deg_s2;
+  // The velocity, acceleration or torque constraint closest to (or furthest
+  // beyond) its limit, as value / limit (1 = at the limit), and which it is.
+  // The range of motion is left out: the mapped gait touches it by design.
+  double worst_constraint_value = 0.0;
+  std::string worst_constraint;
+  double range_excess_deg = 0.0;  // largest excursion beyond the range; <= 0 inside
+  std::string ipopt_status;       // of the last solve
+  int iterations = 0;             // Ipopt iterations over all solves
+  int solves = 0;
+  double time_ms = 0.0;           // wall time of the whole stage
+  double amplitude_scale = 1.0;   // 1 unless feasibility = relax had to shrink the gait
+  int harmonics = 0;
+  int collocation_points = 0;
+  double load_N = 0.0;            // the load the torque constraint used
+};
+
+struct FitResult {
+  bool feasible = false;
+  std::string message;                         // why not (or what relax did); empty when plainly feasible
+  std::shared_ptr<const Reference> reference;  // set when feasible
+  FitSummary summary;
+};
+
+// The reference stage (SPEC section 8): maps the profile onto the subject's
+// ranges at the gait frequency and fits one Fourier series per joint with
+// Ipopt, subject to the scenario's limits (reference_fit_problem.h):
+//   - range of motion (hard), velocity and acceleration limits;
+//   - torque feasibility: the inverse dynamics of the leg + exoskeleton under
+//     the worst-case load, scenario.load.peak_N() held over the whole cycle
+//     (so the reference is periodic and safe whenever the load comes), uses
+//     at most torque_fraction_limit of what the muscle pairs deliver at their
+//     pressure limits at that pose and velocity;
+//   - every mapped sample within max_sample_deviation_deg of the curve.
+// Constraints hold at the collocation points and are checked afterwards on 8
+// times as many instants; a violation between the points tightens that limit
+// and the fit is repeated (at most 3 times).
+// Infeasible (strict): the message names the constraint, the percent of the
+// cycle and by how much, as found on the fit of the shape alone. Relax: the
+// largest amplitude scale about the range mid-points that fits (bisection to
+// 1/128) is used and reported. An infeasible result's summary describes the
+// fit of the shape alone (its torque margin shows how far off the limits are). Never throws for a scenario that cannot be
+// fitted; throws std::logic_error on programming errors.
+FitResult fitReference(const Scenario& scenario, const GaitProfile& profile);
+
+// The summary as printable rows, e.g. {"hip residual RMS", "0.412 deg"}.
+struct SummaryRow {
+  std::string label;
+  std::string value;
+};
+std::vector<SummaryRow> fitSummaryRows(const FitSummary& summary);
+
+}  // namespace rehab

@@ -1,0 +1,127 @@
+#include "engine/reference/reference_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/model/units.h"
+#include "engine/pam/antagonistic_pair.h"
+#include "engine/plant/two_link_dynamics.h"
+
+namespace rehab {
+
+const char* name(ConstraintKind kind) {
+  switch (kind) {
+    case ConstraintKind::Range: return "range of motion";
+    case ConstraintKind::Velocity: return "velocity";
+    case ConstraintKind::Acceleration: return "acceleration";
+    case ConstraintKind::Torque: return "torque";
+  }
+  return "?";
+}
+
+std::string describe(const ConstraintReport& r) {
+  char text[256];
+  const char* joint = name(r.joint);
+  const bool over = r.excess > 0.0;
+  switch (r.kind) {
+    case ConstraintKind::Range:
+      std::snprintf(text, sizeof text, "%s range of motion: %.3f deg at %.1f %% of the cycle (bound %.3f deg, %s %.3g deg)",
+                    joint, r.value, r.cycle_percent, r.limit, over ? "beyond by" : "inside by", std::fabs(r.excess));
+      break;
+    case ConstraintKind::Velocity:
+    case ConstraintKind::Acceleration:
+      std::snprintf(text, sizeof text, "%s %s: %.1f %s at %.1f %% of the cycle (limit %.1f, %s %.3g)", joint,
+                    name(r.kind), r.value, r.kind == ConstraintKind::Velocity ? "deg/s" : "deg/s^2",
+                    r.cycle_percent, r.limit, over ? "over by" : "under by", std::fabs(r.excess));
+      break;
+    case ConstraintKind::Torque:
+      std::snprintf(text, sizeof text,
+                    "%s torque needs %.3f of the available torque at %.1f %% of the cycle (limit %.2f, %s %.3g)",
+                    joint, r.value, r.cycle_percent, r.limit, over ? "over by" : "under by", std::fabs(r.excess));
+      break;
+  }
+  return text;
+}
+
+const ConstraintReport& ReferenceCheck::of(ConstraintKind kind, Joint joint) const {
+  for (const ConstraintReport& r : worst) {
+    if (r.kind == kind && r.joint == joint) return r;
+  }
+  throw std::logic_error("ReferenceCheck: no report for this constraint");
+}
+
+const ConstraintReport& ReferenceCheck::mostViolated() const {
+  auto relative = [](const ConstraintReport& r) {
+    return r.kind == ConstraintKind::Range ? r.excess / std::max(1e-12, std::fabs(r.limit) + 1.0) : r.excess / r.limit;
+  };
+  return *std::max_element(worst.begin(), worst.end(),
+                           [&](const ConstraintReport& a, const ConstraintReport& b) { return relative(a) < relative(b); });
+}
+
+bool ReferenceCheck::satisfied(double relative_tolerance) const {
+  for (const ConstraintReport& r : worst) {
+    const double allowed = r.kind == ConstraintKind::Range ? 0.0 : relative_tolerance * r.limit;
+    if (r.excess > allowed) return false;
+  }
+  return true;
+}
+
+ReferenceCheck checkReference(const Reference& reference, const ReferenceLimits& limits, int points) {
+  constexpr double c = units::kRadToDeg;
+  const double T = reference.period_s();
+  ReferenceCheck check;
+  for (ConstraintKind kind : {ConstraintKind::Range, ConstraintKind::Velocity, ConstraintKind::Acceleration,
+                              ConstraintKind::Torque}) {
+    for (Joint j : kJoints) {
+      ConstraintReport r;
+      r.kind = kind;
+      r.joint = j;
+      r.excess = -std::numeric_limits<double>::infinity();
+      check.worst.push_back(r);
+    }
+  }
+  auto consider = [&](ConstraintKind kind, Joint j, double percent, double value, double limit, double excess,
+                      double usage) {
+    for (ConstraintReport& r : check.worst) {
+      if (r.kind == kind && r.joint == j && excess > r.excess) {
+        r.cycle_percent = percent;
+        r.value = value;
+        r.limit = limit;
+        r.excess = excess;
+        r.usage = usage;
+      }
+    }
+  };
+  for (int k = 0; k < points; ++k) {
+    const double t = T * k / points;
+    const double percent = 100.0 * k / points;
+    PerJoint<ReferencePoint> p{reference.at(Joint::Hip, t), reference.at(Joint::Knee, t)};
+    const JointVector q{p.hip.angle_rad, p.knee.angle_rad};
+    const JointVector qd{p.hip.velocity_rad_s, p.knee.velocity_rad_s};
+    const JointVector qdd{p.hip.acceleration_rad_s2, p.knee.acceleration_rad_s2};
+    const JointVector tau = inverseDynamics(limits.leg, q, qd, qdd, limits.load_N);
+    for (Joint j : kJoints) {
+      const AngleRange& range = limits.range[j];
+      const double angle = p[j].angle_rad;
+      const bool upper = angle >= range.mid_rad();
+      const double bound = upper ? range.max_rad : range.min_rad;
+      consider(ConstraintKind::Range, j, percent, c * angle, c * bound,
+               c * (upper ? angle - range.max_rad : range.min_rad - angle),
+               std::fabs(angle - range.mid_rad()) / (0.5 * range.span_rad()));
+      const double v = std::fabs(p[j].velocity_rad_s), vmax = limits.max_velocity_rad_s[j];
+      consider(ConstraintKind::Velocity, j, percent, c * v, c * vmax, c * (v - vmax), v / vmax);
+      const double a = std::fabs(p[j].acceleration_rad_s2), amax = limits.max_acceleration_rad_s2[j];
+      consider(ConstraintKind::Acceleration, j, percent, c * a, c * amax, c * (a - amax), a / amax);
+      const TorqueEnvelope envelope = torqueEnvelope(limits.actuators[j], angle, p[j].velocity_rad_s);
+      const double fraction = torqueFraction(envelope, j == Joint::Hip ? tau.hip : tau.knee);
+      const double f = limits.torque_fraction_limit[j];
+      consider(ConstraintKind::Torque, j, percent, fraction, f, fraction - f, fraction / f);
+    }
+  }
+  return check;
+}
+
+}  // namespace rehab

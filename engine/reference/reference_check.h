@@ -1,0 +1,57 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "engine/model/exoskeleton.h"
+#include "engine/model/joint.h"
+#include "engine/plant/leg_parameters.h"
+#include "engine/reference/reference.h"
+
+namespace rehab {
+
+// The limits a reference must respect (see fit_reference.h).
+struct ReferenceLimits {
+  PerJoint<AngleRange> range;
+  PerJoint<double> max_velocity_rad_s;
+  PerJoint<double> max_acceleration_rad_s2;
+  PerJoint<double> torque_fraction_limit{0.8, 0.8};
+  LegParameters leg;
+  PerJoint<JointActuator> actuators;
+  double load_N = 0.0;
+};
+
+enum class ConstraintKind { Range, Velocity, Acceleration, Torque };
+const char* name(ConstraintKind kind);
+
+// The worst instant of one constraint for one joint, in display units
+// (deg, deg/s, deg/s^2; torque as the fraction of the available torque).
+struct ConstraintReport {
+  ConstraintKind kind = ConstraintKind::Range;
+  Joint joint = Joint::Hip;
+  double cycle_percent = 0.0;
+  double value = 0.0;   // the angle, |velocity|, |acceleration| or torque fraction there
+  double limit = 0.0;   // the bound it is held to (for the range: the bound nearest to the angle)
+  double excess = 0.0;  // how far beyond the limit (display units); <= 0 inside
+  double usage = 0.0;   // value / limit; for the range |q - mid| / (span / 2); 1 at the limit
+};
+
+// One line for a user, e.g.
+//   "knee torque needs 1.12 of the available torque at 36.0 % of the cycle (limit 0.80, over by 0.32)"
+std::string describe(const ConstraintReport& report);
+
+struct ReferenceCheck {
+  std::vector<ConstraintReport> worst;  // one per kind and joint
+  const ConstraintReport& of(ConstraintKind kind, Joint joint) const;
+  // The report with the largest excess relative to its limit.
+  const ConstraintReport& mostViolated() const;
+  // All excesses <= tolerance * limit (range: <= 0, the hard limit).
+  bool satisfied(double relative_tolerance) const;
+};
+
+// Evaluates every constraint on `points` evenly spaced instants of one
+// period, with the engine's own models: inverseDynamics (engine/plant) for
+// the required torque, torqueEnvelope / torqueFraction (engine/pam) for the
+// available torque.
+ReferenceCheck checkReference(const Reference& reference, const ReferenceLimits& limits, int points);
+
+}  // namespace rehab

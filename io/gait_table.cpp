@@ -1,0 +1,177 @@
+#include "io/gait_table.h"
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace rehab::io {
+
+GaitFileError::GaitFileError(const std::string& file, int line, const std::string& message)
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message),
+      file_(file),
+      line_(line) {}
+
+int GaitTable::columnIndex(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (columns[i] == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::vector<double> GaitTable::column(int index) const {
+  std::vector<double> values;
+  values.reserve(rows.size());
+  for (const auto& row : rows) values.push_back(row.at(static_cast<size_t>(index)));
+  return values;
+}
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const char* space = " \t\r\n";
+  const size_t begin = s.find_first_not_of(space);
+  if (begin == std::string::npos) return "";
+  return s.substr(begin, s.find_last_not_of(space) - begin + 1);
+}
+
+std::vector<std::string> splitOn(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, separator)) fields.push_back(trim(field));
+  if (!line.empty() && line.back() == separator) fields.push_back("");
+  return fields;
+}
+
+std::vector<std::string> splitWhitespace(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  std::string field;
+  while (in >> field) fields.push_back(field);
+  return fields;
+}
+
+double parseNumber(const std::string& field, const std::string& file, int line, const std::string& column) {
+  if (field.empty()) throw GaitFileError(file, line, "empty value in column '" + column + "'");
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(field.c_str(), &end);
+  if (end != field.c_str() + field.size() || errno == ERANGE || !std::isfinite(value)) {
+    throw GaitFileError(file, line, "'" + field + "' in column '" + column + "' is not a finite number");
+  }
+  return value;
+}
+
+// Reads the names line and the rows that follow it; the two functions cut a
+// line into fields.
+template <typename SplitNames, typename SplitRow>
+void readColumnsAndRows(GaitTable& table, const std::vector<std::string>& lines, size_t first,
+                        SplitNames split_names, SplitRow split) {
+  size_t i = first;
+  while (i < lines.size() && trim(lines[i]).empty()) ++i;
+  if (i == lines.size()) throw GaitFileError(table.file, static_cast<int>(lines.size()), "no column names line");
+  table.header_line = static_cast<int>(i) + 1;
+  table.columns = split_names(lines[i]);
+  for (const std::string& name : table.columns) {
+    if (name.empty()) throw GaitFileError(table.file, table.header_line, "empty column name");
+  }
+  for (++i; i < lines.size(); ++i) {
+    const std::string text = trim(lines[i]);
+    if (text.empty() || text[0] == '#') continue;
+    const int line = static_cast<int>(i) + 1;
+    const std::vector<std::string> fields = split(lines[i]);
+    if (fields.size() != table.columns.size()) {
+      throw GaitFileError(table.file, line,
+                          "expected " + std::to_string(table.columns.size()) + " values, found " +
+                              std::to_string(fields.size()));
+    }
+    std::vector<double> row;
+    row.reserve(fields.size());
+    for (size_t c = 0; c < fields.size(); ++c) row.push_back(parseNumber(fields[c], table.file, line, table.columns[c]));
+    table.rows.push_back(std::move(row));
+    table.row_lines.push_back(line);
+  }
+  if (table.rows.empty()) throw GaitFileError(table.file, table.header_line, "no data rows after the column names");
+}
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+GaitTable parseGaitCsv(const std::string& text, const std::string& file_label) {
+  GaitTable table;
+  table.file = file_label;
+  const std::vector<std::string> lines = splitLines(text);
+  size_t first = 0;
+  while (first < lines.size() && (trim(lines[first]).empty() || trim(lines[first])[0] == '#')) ++first;
+  auto comma = [](const std::string& line) { return splitOn(line, ','); };
+  readColumnsAndRows(table, lines, first, comma, comma);
+  return table;
+}
+
+GaitTable parseGaitMot(const std::string& text, const std::string& file_label) {
+  GaitTable table;
+  table.file = file_label;
+  table.angles_in_degrees = false;  // OpenSim Storage's default without an inDegrees line
+  const std::vector<std::string> lines = splitLines(text);
+  size_t end = 0;
+  bool found_end = false;
+  for (; end < lines.size(); ++end) {
+    const std::string line = trim(lines[end]);
+    if (lower(line) == "endheader") {
+      found_end = true;
+      break;
+    }
+    const size_t equals = line.find('=');
+    if (equals != std::string::npos && lower(trim(line.substr(0, equals))) == "indegrees") {
+      const std::string value = lower(trim(line.substr(equals + 1)));
+      if (value != "yes" && value != "no") {
+        throw GaitFileError(file_label, static_cast<int>(end) + 1, "inDegrees must be yes or no, not '" + value + "'");
+      }
+      table.angles_in_degrees = value == "yes";
+    }
+  }
+  if (!found_end) throw GaitFileError(file_label, static_cast<int>(lines.size()), "no 'endheader' line");
+  size_t names = end + 1;
+  while (names < lines.size() && trim(lines[names]).empty()) ++names;
+  const bool tabs = names < lines.size() && lines[names].find('\t') != std::string::npos;
+  // Names may be tab-separated (OpenSim writes tabs); numbers never contain
+  // blanks, so rows split on any whitespace.
+  auto names_split = [tabs](const std::string& line) {
+    if (!tabs) return splitWhitespace(line);
+    std::vector<std::string> fields = splitOn(line, '\t');
+    while (!fields.empty() && fields.back().empty()) fields.pop_back();  // trailing tab
+    return fields;
+  };
+  readColumnsAndRows(table, lines, end + 1, names_split, splitWhitespace);
+  return table;
+}
+
+GaitTable readGaitTable(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw GaitFileError(file.string(), 0, "cannot open the gait file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string extension = lower(file.extension().string());
+  if (extension == ".mot" || extension == ".sto") return parseGaitMot(text.str(), file.string());
+  return parseGaitCsv(text.str(), file.string());
+}
+
+}  // namespace rehab::io

@@ -1,0 +1,50 @@
+#pragma once
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace rehab::io {
+
+// A problem in a gait data file: the message starts with "file:line: "
+// (just "file: " when no line applies, e.g. the file cannot be read).
+class GaitFileError : public std::runtime_error {
+ public:
+  GaitFileError(const std::string& file, int line, const std::string& message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+
+ private:
+  std::string file_;
+  int line_;
+};
+
+// The numeric columns of a gait file, as written (no unit conversion).
+struct GaitTable {
+  std::string file;                    // name used in messages
+  std::vector<std::string> columns;    // header names
+  std::vector<std::vector<double>> rows;
+  std::vector<int> row_lines;          // 1-based line of each row in the file
+  int header_line = 0;
+  bool angles_in_degrees = true;       // .mot/.sto: the header's inDegrees
+
+  // Index of a column by exact name, or -1.
+  int columnIndex(const std::string& name) const;
+  std::vector<double> column(int index) const;
+};
+
+// CSV: '#' comment and blank lines are skipped, the first other line names the
+// columns (comma-separated), every further line has one number per column.
+GaitTable parseGaitCsv(const std::string& text, const std::string& file_label);
+
+// OpenSim .mot/.sto: header lines up to a line "endheader" (an
+// "inDegrees=yes|no" line among them; absent means no, as OpenSim's Storage
+// reads it), then a line of column names and the rows. Columns are separated
+// by tabs, or by any whitespace when the names line has no tab.
+GaitTable parseGaitMot(const std::string& text, const std::string& file_label);
+
+// Reads a file and parses it by extension: .mot and .sto as OpenSim files,
+// anything else as CSV. Throws GaitFileError (also when it cannot be read).
+GaitTable readGaitTable(const std::filesystem::path& file);
+
+}  // namespace rehab::io
