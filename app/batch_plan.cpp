@@ -1,0 +1,114 @@
+#include "app/batch_plan.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "dsl/load_scenario.h"
+
+namespace rehab::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// "file:line:col: error: message" of the first error, on one line.
+std::string firstError(const dsl::Diagnostics& diagnostics) {
+  for (const dsl::Diagnostic& d : diagnostics.all()) {
+    if (d.severity != dsl::Severity::Error) continue;
+    std::string text = dsl::formatDiagnostic(d, "");
+    while (!text.empty() && text.back() == '\n') text.pop_back();
+    return text;
+  }
+  return {};
+}
+
+std::string errorCount(int n) { return std::to_string(n) + (n == 1 ? " error" : " errors"); }
+
+}  // namespace
+
+BatchFiles findBatchFiles(const std::vector<std::string>& paths) {
+  BatchFiles result;
+  for (const std::string& path : paths) {
+    std::error_code ec;
+    if (!fs::is_directory(path, ec)) {
+      // A missing or unreadable file is reported by the scenario language,
+      // as a file with errors, like any other bad file.
+      result.files.push_back(path);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const fs::directory_entry& entry : fs::directory_iterator(path, ec)) {
+      if (entry.path().extension() == ".rehab" && !entry.is_directory()) {
+        found.push_back((fs::path(path) / entry.path().filename()).generic_string());
+      }
+    }
+    if (ec) {
+      result.error = path + ": cannot list the folder: " + ec.message();
+      return result;
+    }
+    if (found.empty()) {
+      result.error = path + ": the folder holds no scenario file (*.rehab)";
+      return result;
+    }
+    std::sort(found.begin(), found.end());
+    result.files.insert(result.files.end(), found.begin(), found.end());
+  }
+  std::map<std::string, std::string> by_stem;
+  for (const std::string& file : result.files) {
+    const std::string stem = fs::path(file).stem().string();
+    const auto [it, inserted] = by_stem.emplace(stem, file);
+    if (!inserted) {
+      result.error = file + " and " + it->second + " share the name '" + stem +
+                     "': their runs would be written to the same folder <output>/" + stem + "/";
+      return result;
+    }
+  }
+  result.ok = true;
+  return result;
+}
+
+BatchPlan planBatch(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+  BatchPlan plan;
+  dsl::LoadOptions options;
+  options.overrides = overrides;
+  for (const std::string& file : files) {
+    const dsl::LoadResult loaded = dsl::loadScenarioFile(file, options);
+    plan.diagnostics += loaded.formattedDiagnostics();
+    const std::string file_error =
+        loaded.ok() ? std::string()
+                    : "invalid scenario file (" + errorCount(loaded.diagnostics.errorCount()) +
+                          "; first: " + firstError(loaded.diagnostics) + ")";
+    PlannedRun base;
+    base.file = file;
+    base.stem = fs::path(file).stem().string();
+    if (loaded.runs.empty()) {
+      base.index = plan.runs.size();
+      base.invalid_reason = file_error.empty() ? "the file expands to no run" : file_error;
+      plan.runs.push_back(base);
+      continue;
+    }
+    for (const dsl::ScenarioRun& run : loaded.runs) {
+      PlannedRun planned = base;
+      planned.index = plan.runs.size();
+      planned.run_id = run.id;
+      planned.settings = run.settings;
+      if (!file_error.empty()) {
+        planned.invalid_reason = file_error;
+      } else if (!run.valid) {
+        const std::string first = firstError(run.diagnostics);
+        planned.invalid_reason = "invalid run" + (first.empty() ? std::string() : ": " + first);
+      } else {
+        planned.scenario = run.scenario;
+      }
+      plan.runs.push_back(std::move(planned));
+    }
+  }
+  return plan;
+}
+
+bool inShard(const PlannedRun& run, int shard_index, int shard_count) {
+  return static_cast<int>(run.index % static_cast<std::size_t>(shard_count)) == shard_index - 1;
+}
+
+}  // namespace rehab::app

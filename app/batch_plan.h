@@ -1,0 +1,48 @@
+#pragma once
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/model/scenario.h"
+
+namespace rehab::app {
+
+// The scenario files of a batch: each given file as is, each given folder
+// as its *.rehab files sorted by name. Fails (usage error) on a folder
+// without scenario files or on two files with the same stem, whose output
+// folders OUT/<stem>/ would collide.
+struct BatchFiles {
+  bool ok = false;
+  std::string error;
+  std::vector<std::string> files;
+};
+BatchFiles findBatchFiles(const std::vector<std::string>& paths);
+
+// One run of the batch, before it runs.
+struct PlannedRun {
+  std::size_t index = 0;  // in the whole batch: file order, then the file's run order
+  std::string file;
+  std::string stem;       // the file name without extension: OUT/<stem>/<run_id>/
+  std::string run_id;     // empty when the file has errors and expands to no run
+  std::vector<std::pair<std::string, std::string>> settings;
+  std::optional<Scenario> scenario;  // absent: the run is invalid, see invalid_reason
+  std::string invalid_reason;
+};
+
+struct BatchPlan {
+  std::vector<PlannedRun> runs;
+  std::string diagnostics;  // every file's diagnostics, formatted, in file order
+};
+
+// Loads and expands every file (sweeps, protocols, --set overrides). A file
+// with errors still contributes its runs (or one run when it expands to
+// none), each invalid with the first error as its reason.
+BatchPlan planBatch(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+
+// The runs of shard K of N (1-based K): every run whose batch index is
+// K-1 modulo N, so the N shards split any batch evenly and disjointly.
+bool inShard(const PlannedRun& run, int shard_index, int shard_count);
+
+}  // namespace rehab::app

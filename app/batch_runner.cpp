@@ -1,0 +1,187 @@
+#include "app/batch_runner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+
+#include "app/batch_plan.h"
+#include "app/batch_progress.h"
+#include "app/commands.h"
+#include "app/metrics_table.h"
+#include "app/run_pipeline.h"
+#include "io/run_files.h"
+#include "io/staged_output.h"
+
+namespace rehab::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMaxExitCount = 125;  // exit codes above are the shell's (126, 127, signals)
+
+std::string runName(const io::BatchRow& row) {
+  return row.run_id.empty() ? row.file : fs::path(row.file).stem().string() + "/" + row.run_id;
+}
+
+io::BatchRow rowOf(const PlannedRun& run) {
+  io::BatchRow row;
+  row.index = run.index;
+  row.file = run.file;
+  row.run_id = run.run_id;
+  row.settings = run.settings;
+  return row;
+}
+
+// A run whose folder holds metrics.json is complete: the pipeline commits
+// all of a run's files at once. Its metrics come back from that file.
+bool readCompleteRun(const fs::path& folder, io::BatchRow& row) {
+  std::error_code ec;
+  if (!fs::is_regular_file(folder / "metrics.json", ec)) return false;
+  try {
+    row.metrics = io::readMetricsJson(folder / "metrics.json");
+  } catch (const std::exception&) {
+    return false;  // unreadable: run it again
+  }
+  row.ok = true;
+  return true;
+}
+
+// Runs one planned run (or reads it back) and fills its summary row.
+io::BatchRow executeRun(const PlannedRun& run, std::size_t slot, const BatchOptions& options,
+                        BatchProgress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  io::BatchRow row = rowOf(run);
+  const std::string name = runName(row);
+  if (!run.scenario) {
+    row.reason = run.invalid_reason;
+    progress.finished(slot, name, BatchProgress::Outcome::Failed, row.reason, 0.0);
+    return row;
+  }
+  const fs::path folder = fs::path(options.output) / run.stem / run.run_id;
+  if (options.resume && readCompleteRun(folder, row)) {
+    progress.finished(slot, name, BatchProgress::Outcome::Skipped, "", 0.0);
+    return row;
+  }
+  // A rerun replaces the folder, so that no file of an earlier attempt is
+  // taken for this run's (--resume reads metrics.json back).
+  std::error_code ignored;
+  fs::remove_all(folder, ignored);
+  Scenario scenario = *run.scenario;
+  scenario.output.metrics = true;  // the summary and --resume read it
+  PipelineOptions pipeline;
+  pipeline.quiet = true;
+  pipeline.progress = [&progress, slot](double fraction) { progress.update(slot, fraction); };
+  const PipelineResult result = runPipeline(scenario, folder, pipeline);
+  row.ok = result.ok;
+  row.reason = result.ok ? std::string() : result.error;
+  row.metrics = result.ok ? result.metrics : RunMetrics{};
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.finished(slot, name, row.ok ? BatchProgress::Outcome::Ok : BatchProgress::Outcome::Failed, row.reason,
+                    seconds);
+  return row;
+}
+
+}  // namespace
+
+bool parseShard(const std::string& text, int& shard_index, int& shard_count, std::string& error) {
+  const std::size_t slash = text.find('/');
+  auto whole = [](const std::string& s, int& value) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) return false;
+    value = std::stoi(s);
+    return true;
+  };
+  if (slash == std::string::npos || !whole(text.substr(0, slash), shard_index) ||
+      !whole(text.substr(slash + 1), shard_count) || shard_count < 1 || shard_index < 1 ||
+      shard_index > shard_count) {
+    error = "--shard: expected K/N with 1 <= K <= N (e.g. 2/8), got '" + text + "'";
+    return false;
+  }
+  return true;
+}
+
+std::string summaryFileStem(int shard_index, int shard_count) {
+  if (shard_count == 0) return "summary";
+  return "summary.shard-" + std::to_string(shard_index) + "-of-" + std::to_string(shard_count);
+}
+
+int failedRunsExitCode(int failed) { return std::min(failed, kMaxExitCount); }
+
+std::string summaryTable(const io::BatchSummary& summary) {
+  std::vector<NamedMetrics> table;
+  for (const io::BatchRow& row : summary.rows) table.push_back({runName(row), row.ok, row.reason, row.metrics});
+  const int failed = summary.failedCount();
+  std::string text = metricsTable(table);
+  if (summary.shard_count > 0) {
+    text += "shard " + std::to_string(summary.shard_index) + "/" + std::to_string(summary.shard_count) + " of " +
+            std::to_string(summary.total_runs) + " runs: ";
+  }
+  text += std::to_string(summary.rows.size()) + " runs, " + std::to_string(summary.rows.size() - failed) +
+          " ok, " + std::to_string(failed) + " failed\n";
+  return text;
+}
+
+void writeSummaryFiles(const io::BatchSummary& summary, const std::string& output_folder, const std::string& stem) {
+  io::StagedOutput out(output_folder);
+  out.writeText(stem + ".csv", io::batchSummaryCsv(summary));
+  out.writeText(stem + ".json", io::batchSummaryJson(summary));
+  out.commit();
+}
+
+int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err) {
+  if (options.inputs.empty()) {
+    err << "rehabsim batch: no scenario file given\n";
+    return kExitUsage;
+  }
+  if (options.jobs < 0) {
+    err << "rehabsim batch: -j: expected a number of threads >= 1 (0: all cores)\n";
+    return kExitUsage;
+  }
+  const BatchFiles files = findBatchFiles(options.inputs);
+  if (!files.ok) {
+    err << "rehabsim batch: " << files.error << "\n";
+    return kExitUsage;
+  }
+  const BatchPlan plan = planBatch(files.files, options.overrides);
+  err << plan.diagnostics;
+
+  std::vector<const PlannedRun*> mine;
+  for (const PlannedRun& run : plan.runs) {
+    if (options.shard_count == 0 || inShard(run, options.shard_index, options.shard_count)) mine.push_back(&run);
+  }
+
+  // Each run owns its plant and writes its own folder; rows land in their
+  // slot, so the summary keeps the batch order whatever the scheduling.
+  std::vector<io::BatchRow> rows(mine.size());
+  BatchProgress progress(err, mine.size(), options.interactive);
+  tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
+  arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, mine.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t i = range.begin(); i != range.end(); ++i) {
+            rows[i] = executeRun(*mine[i], i, options, progress);
+          }
+        },
+        tbb::simple_partitioner());
+  });
+  progress.finish();
+
+  io::BatchSummary summary;
+  summary.total_runs = plan.runs.size();
+  summary.shard_index = options.shard_index;
+  summary.shard_count = options.shard_count;
+  summary.rows = std::move(rows);
+  const std::string stem = summaryFileStem(options.shard_index, options.shard_count);
+  writeSummaryFiles(summary, options.output, stem);
+  out << summaryTable(summary);
+  out << "summary: " << (fs::path(options.output) / (stem + ".csv")).generic_string() << ", " << stem << ".json\n";
+  return failedRunsExitCode(summary.failedCount());
+}
+
+}  // namespace rehab::app

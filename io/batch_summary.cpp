@@ -1,0 +1,174 @@
+#include "io/batch_summary.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace rehab::io {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// The per-joint metrics of the summary, in column order.
+struct MetricField {
+  const char* name;
+  double JointMetrics::*field;
+};
+
+const MetricField kMetricFields[] = {
+    {"rmse_deg", &JointMetrics::rmse_deg},
+    {"ise_deg2_s", &JointMetrics::ise_deg2_s},
+    {"iae_deg_s", &JointMetrics::iae_deg_s},
+    {"max_abs_error_deg", &JointMetrics::max_abs_error_deg},
+    {"settling_time_s", &JointMetrics::settling_time_s},
+    {"chattering_kPa_per_s", &JointMetrics::chattering_kPa_per_s},
+    {"worst_torque_fraction", &JointMetrics::worst_torque_fraction},
+};
+
+// Shortest text that reads back to the same double (the JSON writer's
+// form), so CSV cells agree with summary.json digit for digit.
+std::string number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return Json(value).dump();
+}
+
+// A JSON number, or null for a value JSON cannot hold (NaN, infinity).
+Json jsonNumber(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+double readNumber(const nlohmann::json& value) {
+  return value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>();
+}
+
+std::string csvField(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
+std::string settingsText(const std::vector<std::pair<std::string, std::string>>& settings) {
+  std::string text;
+  for (const auto& [key, value] : settings) text += (text.empty() ? "" : "; ") + key + "=" + value;
+  return text;
+}
+
+Json metricsObject(const RunMetrics& m) {
+  Json j;
+  j["window_start_s"] = jsonNumber(m.window_start_s);
+  j["window_end_s"] = jsonNumber(m.window_end_s);
+  j["settling_band_deg"] = jsonNumber(m.settling_band_deg);
+  for (Joint joint : kJoints) {
+    Json o;
+    for (const MetricField& f : kMetricFields) o[f.name] = jsonNumber(m.joint[joint].*f.field);
+    j["joints"][name(joint)] = o;
+  }
+  return j;
+}
+
+RunMetrics readMetricsObject(const nlohmann::json& j) {
+  RunMetrics m;
+  m.window_start_s = readNumber(j.at("window_start_s"));
+  m.window_end_s = readNumber(j.at("window_end_s"));
+  m.settling_band_deg = readNumber(j.at("settling_band_deg"));
+  for (Joint joint : kJoints) {
+    const auto& o = j.at("joints").at(name(joint));
+    for (const MetricField& f : kMetricFields) m.joint[joint].*f.field = readNumber(o.at(f.name));
+  }
+  return m;
+}
+
+}  // namespace
+
+int BatchSummary::failedCount() const {
+  int failed = 0;
+  for (const BatchRow& row : rows) failed += row.ok ? 0 : 1;
+  return failed;
+}
+
+std::string batchSummaryCsv(const BatchSummary& summary) {
+  std::string out = "index,file,run_id,settings,status,reason";
+  for (Joint joint : kJoints) {
+    for (const MetricField& f : kMetricFields) out += std::string(",") + name(joint) + "_" + f.name;
+  }
+  out += "\n";
+  for (const BatchRow& row : summary.rows) {
+    out += std::to_string(row.index) + "," + csvField(row.file) + "," + csvField(row.run_id) + "," +
+           csvField(settingsText(row.settings)) + "," + (row.ok ? "ok" : "failed") + "," + csvField(row.reason);
+    for (Joint joint : kJoints) {
+      for (const MetricField& f : kMetricFields) out += "," + (row.ok ? number(row.metrics.joint[joint].*f.field) : "");
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string batchSummaryJson(const BatchSummary& summary) {
+  Json j;
+  j["total_runs"] = summary.total_runs;
+  if (summary.shard_count > 0) j["shard"] = {{"index", summary.shard_index}, {"count", summary.shard_count}};
+  const int failed = summary.failedCount();
+  j["ok"] = static_cast<int>(summary.rows.size()) - failed;
+  j["failed"] = failed;
+  j["runs"] = Json::array();
+  for (const BatchRow& row : summary.rows) {
+    Json r;
+    r["index"] = row.index;
+    r["file"] = row.file;
+    r["run_id"] = row.run_id;
+    r["settings"] = Json::array();
+    for (const auto& [key, value] : row.settings) r["settings"].push_back({{"key", key}, {"value", value}});
+    r["status"] = row.ok ? "ok" : "failed";
+    r["reason"] = row.reason;
+    r["metrics"] = row.ok ? metricsObject(row.metrics) : Json(nullptr);
+    j["runs"].push_back(r);
+  }
+  return j.dump(2) + "\n";
+}
+
+BatchSummary readBatchSummaryJson(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  BatchSummary summary;
+  try {
+    const auto j = nlohmann::json::parse(text.str());
+    summary.total_runs = j.at("total_runs").get<std::size_t>();
+    if (j.contains("shard")) {
+      summary.shard_index = j.at("shard").at("index").get<int>();
+      summary.shard_count = j.at("shard").at("count").get<int>();
+    }
+    for (const auto& r : j.at("runs")) {
+      BatchRow row;
+      row.index = r.at("index").get<std::size_t>();
+      row.file = r.at("file").get<std::string>();
+      row.run_id = r.at("run_id").get<std::string>();
+      for (const auto& s : r.at("settings")) {
+        row.settings.emplace_back(s.at("key").get<std::string>(), s.at("value").get<std::string>());
+      }
+      const std::string status = r.at("status").get<std::string>();
+      if (status != "ok" && status != "failed") {
+        throw std::runtime_error(file.string() + ": run " + std::to_string(row.index) + ": status '" + status +
+                                 "' is neither ok nor failed");
+      }
+      row.ok = status == "ok";
+      row.reason = r.at("reason").get<std::string>();
+      if (row.ok) row.metrics = readMetricsObject(r.at("metrics"));
+      summary.rows.push_back(std::move(row));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+  return summary;
+}
+
+}  // namespace rehab::io
