@@ -154,13 +154,26 @@ void checkActuators(RunState& s, const SourceLocation& fallback, Diagnostics& d)
   });
 }
 
+// Gains the scenario leaves unset are the defaults of the kind of controller
+// the run ends up with (a sweep may change the kind after the gains).
+void fillDefaultGains(RunState& s) {
+  ControllerConfig& c = s.scenario.controller;
+  const ControllerGains defaults = defaultGains(c.kind);
+  const std::vector<GainField>& fields = controllerGainFields();
+  for (Joint j : kJoints) {
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (!(s.gains_set[j] & (1u << i))) c.gains[j].*fields[i].field = defaults.*fields[i].field;
+    }
+  }
+}
+
 void checkController(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
   const ControllerConfig& c = s.scenario.controller;
   const SourceLocation& kind_at = placeOf(s, fallback, {"controller.kind"});
   if (c.kind == ControllerKind::Pid) {
     reportPerJoint(d, Severity::Error, {kind_at, kind_at}, [&](Joint j, const std::string& joint) -> std::optional<std::string> {
       if (c.gains[j].kp_Pa_per_rad > 0.0) return std::nullopt;
-      return "a pid controller needs 'kp' for the " + joint + ", e.g. controller { kp = 500 kPa/rad }";
+      return "a pid controller needs a positive 'kp' for the " + joint + ", e.g. controller { kp = 200 kPa/rad }";
     });
     return;
   }
@@ -180,6 +193,13 @@ void checkController(RunState& s, const SourceLocation& fallback, Diagnostics& d
   });
 }
 
+void checkGaitFile(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  if (s.columns_set && s.scenario.gait.profile_file.empty()) {
+    d.error(placeOf(s, fallback, {"gait.hip_column", "gait.knee_column"}),
+            "missing 'gait.file': the column names are for a gait file, not a built-in profile");
+  }
+}
+
 void checkRangeOfMotion(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
   for (Joint j : kJoints) {
     const AngleRange& r = s.scenario.gait.range[j];
@@ -197,6 +217,8 @@ void checkRangeOfMotion(RunState& s, const SourceLocation& fallback, Diagnostics
 
 void finishRun(RunState& state, const SourceLocation& fallback, Diagnostics& diagnostics) {
   resolveRatedLoad(state);
+  fillDefaultGains(state);
+  checkGaitFile(state, fallback, diagnostics);
   checkLoad(state, fallback, diagnostics);
   checkRunLength(state, fallback, diagnostics);
   checkActuators(state, fallback, diagnostics);

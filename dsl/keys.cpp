@@ -271,10 +271,16 @@ void gaitKeys(Builder& b) {
     c.state.scenario.gait.profile_file = resolved.string();
   });
   b.add("gait.hip_column", [](KeyContext& c) {
-    if (auto v = c.read.text(c.value())) c.state.scenario.gait.hip_column = *v;
+    if (auto v = c.read.text(c.value())) {
+      c.state.scenario.gait.hip_column = *v;
+      c.state.columns_set = true;
+    }
   });
   b.add("gait.knee_column", [](KeyContext& c) {
-    if (auto v = c.read.text(c.value())) c.state.scenario.gait.knee_column = *v;
+    if (auto v = c.read.text(c.value())) {
+      c.state.scenario.gait.knee_column = *v;
+      c.state.columns_set = true;
+    }
   });
   b.quantity("gait.frequency", q(dim::kFrequency, "a frequency", "Hz", 1.0, 0.05, 2.0),
              [](RunState& s, double v) { s.scenario.gait.frequency_Hz = v; });
@@ -409,6 +415,34 @@ void loadKeys(Builder& b) {
 }
 
 // --- controller ---
+// SPEC section 9: the sliding-mode gains act on angles in rad and are written
+// as plain numbers in those SI units; the PID gains carry units.
+struct GainKey {
+  GainField field;
+  QuantitySpec spec;
+};
+const std::vector<GainKey>& gainKeys() {
+  static const std::vector<GainKey> keys = {
+      {{"c1", &ControllerGains::c1}, q(dim::kNone, "a plain number", "", 1.0, 0.0, 2.0, true)},
+      {{"c2", &ControllerGains::c2}, q(dim::kNone, "a plain number", "", 1.0, 0.0, 2.0, true)},
+      {{"rho", &ControllerGains::rho}, kPlainGain},
+      {{"alpha", &ControllerGains::alpha}, kPlainGain},
+      {{"beta", &ControllerGains::beta}, kPlainGain},
+      {{"gamma", &ControllerGains::gamma}, kPlainGain},
+      {{"k_s", &ControllerGains::k_s}, kPlainGain},
+      {{"phi", &ControllerGains::phi}, kPlainGain},
+      {{"input_gain_scale", &ControllerGains::input_gain_scale}, q(dim::kNone, "a plain number", "", 1.0, 0.01, 100.0)},
+      {{"kp", &ControllerGains::kp_Pa_per_rad}, q(kPressurePerAngle, "a pressure per angle", "kPa/rad", 1.0e3, 0.0, 1.0e6)},
+      {{"ki", &ControllerGains::ki_Pa_per_rad_s},
+       q(kPressurePerAngleTime, "a pressure per angle and time", "kPa/rad/s", 1.0e3, 0.0, 1.0e6)},
+      {{"kd", &ControllerGains::kd_Pa_s_per_rad},
+       q(kPressureTimePerAngle, "a pressure time per angle", "kPa*s/rad", 1.0e3, 0.0, 1.0e6)},
+  };
+  return keys;
+}
+QuantitySpec gainSpec(std::size_t i) { return gainKeys()[i].spec; }
+
+
 void controllerKeys(Builder& b) {
   KeyApply kind = [](KeyContext& c) {
     if (auto v = c.read.choice(c.value(), {"bsmc", "smc", "pid"})) {
@@ -426,34 +460,13 @@ void controllerKeys(Builder& b) {
                                                          : ZetaEstimator::None;
     }
   });
-  using Gain = double ControllerGains::*;
-  struct Plain {
-    const char* name;
-    Gain gain;
-    QuantitySpec spec;
-  };
-  // SPEC section 9: the gains act on angles in rad and are written as plain
-  // numbers in those SI units.
-  const Plain plain[] = {
-      {"c1", &ControllerGains::c1, q(dim::kNone, "a plain number", "", 1.0, 0.0, 2.0, true)},
-      {"c2", &ControllerGains::c2, q(dim::kNone, "a plain number", "", 1.0, 0.0, 2.0, true)},
-      {"rho", &ControllerGains::rho, kPlainGain},
-      {"alpha", &ControllerGains::alpha, kPlainGain},
-      {"beta", &ControllerGains::beta, kPlainGain},
-      {"gamma", &ControllerGains::gamma, kPlainGain},
-      {"k_s", &ControllerGains::k_s, kPlainGain},
-      {"phi", &ControllerGains::phi, kPlainGain},
-      {"input_gain_scale", &ControllerGains::input_gain_scale,
-       q(dim::kNone, "a plain number", "", 1.0, 0.01, 100.0)},
-      {"kp", &ControllerGains::kp_Pa_per_rad, q(kPressurePerAngle, "a pressure per angle", "kPa/rad", 1.0e3, 0.0, 1.0e6)},
-      {"ki", &ControllerGains::ki_Pa_per_rad_s,
-       q(kPressurePerAngleTime, "a pressure per angle and time", "kPa/rad/s", 1.0e3, 0.0, 1.0e6)},
-      {"kd", &ControllerGains::kd_Pa_s_per_rad,
-       q(kPressureTimePerAngle, "a pressure time per angle", "kPa*s/rad", 1.0e3, 0.0, 1.0e6)},
-  };
-  for (const Plain& p : plain) {
-    const Gain gain = p.gain;
-    b.jointQuantity("controller", p.name, p.spec, [gain](RunState& s, Joint j, double v) { gains(s, j).*gain = v; });
+  for (std::size_t i = 0; i < controllerGainFields().size(); ++i) {
+    const auto field = controllerGainFields()[i].field;
+    const unsigned bit = 1u << i;
+    b.jointQuantity("controller", controllerGainFields()[i].name, gainSpec(i), [field, bit](RunState& s, Joint j, double v) {
+      gains(s, j).*field = v;
+      s.gains_set[j] |= bit;
+    });
   }
 }
 
@@ -475,6 +488,11 @@ void simulationKeys(Builder& b) {
              [](RunState& s, double v) { s.scenario.simulation.sample_time_s = v; }, {"simulation.Ts"});
   b.quantity("simulation.duration", q(dim::kTime, "a time", "s", 1.0, 0.0, 36000.0, true),
              [](RunState& s, double v) { s.scenario.simulation.duration_s = v; });
+  b.add("simulation.fixed_steps_per_sample", [](KeyContext& c) {
+    if (auto v = c.read.whole(c.value(), 0, 10000)) {
+      c.state.scenario.simulation.fixed_steps_per_sample = static_cast<int>(*v);
+    }
+  });
   b.quantity("simulation.accuracy", q(dim::kNone, "a plain number", "", 1.0, 1.0e-12, 0.1),
              [](RunState& s, double v) { s.scenario.simulation.accuracy = v; });
   b.add("simulation.integrator", [](KeyContext& c) {
@@ -557,6 +575,15 @@ void outputKeys(Builder& b) {
 }
 
 }  // namespace
+
+const std::vector<GainField>& controllerGainFields() {
+  static const std::vector<GainField> fields = [] {
+    std::vector<GainField> f;
+    for (const GainKey& k : gainKeys()) f.push_back(k.field);
+    return f;
+  }();
+  return fields;
+}
 
 const KeyTable& KeyTable::instance() {
   static const KeyTable table = [] {

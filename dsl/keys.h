@@ -30,6 +30,13 @@ struct KeySpec {
   KeyApply apply;   // reads the value, reports its mistakes, sets the state
 };
 
+// The controller gains a scenario can set, in a fixed order (RunState::gains_set).
+struct GainField {
+  const char* name;
+  double ControllerGains::*field;
+};
+const std::vector<GainField>& controllerGainFields();
+
 // Names accepted by gait.profile (the built-in gait profiles).
 const std::vector<std::string>& builtinGaitProfiles();
 

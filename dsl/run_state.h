@@ -28,6 +28,11 @@ struct RunState {
   bool ramp_from_rated = false;
   bool ramp_to_rated = false;
   std::vector<bool> step_rated;
+  // Controller gains written in the file, one bit per controllerGainFields()
+  // entry; the others take defaultGains() of the run's controller kind.
+  PerJoint<unsigned> gains_set{0u, 0u};
+  // gait.hip_column / gait.knee_column name columns of a gait.file.
+  bool columns_set = false;
   // Where each setting (by slot) was last set: cross-checks point there.
   std::map<std::string, SourceLocation> set_at;
   // First place of each (scope, slot): a second one in the same scope is a duplicate.

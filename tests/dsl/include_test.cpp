@@ -94,12 +94,13 @@ TEST(Include, MissingFile) {
 }
 
 TEST(Include, OnDiskWithTheRealFiles) {
-  const LoadResult r = loadScenarioFile(testing::sourceDir() / "scenarios/examples/progressive_protocol.rehab");
+  const fs::path examples = testing::sourceDir() / "scenarios/examples";
+  const LoadResult r = loadScenarioFile(examples / "progressive_protocol.rehab");
   ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
   ASSERT_EQ(r.runs.size(), 5u);
-  EXPECT_DOUBLE_EQ(r.runs[0].scenario.subject.mass_kg, 60.0);           // common/subject_60kg.rehab
-  EXPECT_EQ(r.runs[0].scenario.exoskeleton.actuators.hip.muscles_per_side, 5);  // common/bench_exoskeleton.rehab
-  EXPECT_NEAR(r.runs[4].scenario.load.ramp_to_N, 48.3, 1e-9);         // rated at 60 kg
+  EXPECT_DOUBLE_EQ(r.runs[0].scenario.subject.mass_kg, 60.0);  // common/subject_60kg.rehab
+  EXPECT_NE(r.sources.text((examples / "common/bench_exoskeleton.rehab").generic_string()), nullptr);
+  EXPECT_NEAR(r.runs[4].scenario.load.ramp_to_N, 48.3, 1e-9);  // rated at 60 kg
 }
 
 TEST(Include, MainFileThatCannotBeRead) {

@@ -155,3 +155,28 @@ TEST(Units, LoadForms) {
 
 }  // namespace
 }  // namespace rehab::dsl
+
+namespace rehab::dsl {
+namespace {
+
+// Unset gains follow the controller kind the run ends with; set ones stay.
+TEST(Controller, UnsetGainsAreTheDefaultsOfTheKind) {
+  const LoadResult r = testing::loadText("controller { rho = 0.05  hip.k_s = 3 }\nsweep controller = [bsmc, smc, pid]");
+  ASSERT_TRUE(r.ok()) << r.formattedDiagnostics();
+  ASSERT_EQ(r.runs.size(), 3u);
+  for (const ScenarioRun& run : r.runs) {
+    const ControllerConfig& c = run.scenario.controller;
+    const ControllerGains defaults = defaultGains(c.kind);
+    EXPECT_DOUBLE_EQ(c.gains.hip.rho, 0.05);
+    EXPECT_DOUBLE_EQ(c.gains.knee.rho, 0.05);
+    EXPECT_DOUBLE_EQ(c.gains.hip.k_s, 3.0);
+    EXPECT_DOUBLE_EQ(c.gains.knee.k_s, defaults.k_s);
+    EXPECT_DOUBLE_EQ(c.gains.knee.c1, defaults.c1);
+    EXPECT_DOUBLE_EQ(c.gains.hip.input_gain_scale, defaults.input_gain_scale);
+    EXPECT_DOUBLE_EQ(c.gains.hip.kp_Pa_per_rad, defaults.kp_Pa_per_rad);
+  }
+  EXPECT_EQ(r.runs[1].scenario.controller.kind, ControllerKind::Smc);
+}
+
+}  // namespace
+}  // namespace rehab::dsl
