@@ -1,0 +1,20 @@
+# Extra ctest entries of the batch runner (included by tests/CMakeLists.txt).
+
+if(TARGET rehabsim)
+  # scripts/slurm_array.sh run as three array tasks by hand (no Slurm here),
+  # then rehabsim merge: equal to the unsharded summary.
+  add_test(NAME batch_slurm_array_script
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/slurm_array_test.sh $<TARGET_FILE:rehabsim> ${REHABSIM_ROOT}
+                   ${CMAKE_CURRENT_BINARY_DIR}/batch_slurm_array_work)
+  set_tests_properties(batch_slurm_array_script PROPERTIES TIMEOUT 300)
+
+  # The command line itself: the exit code is the number of failed runs.
+  add_test(NAME batch_exit_code_counts_failures
+           COMMAND bash -c "$<TARGET_FILE:rehabsim> batch tests/batch/data/load_sweep.rehab -j 2 -o \"$1\" > /dev/null 2>&1; test $? = 1"
+                   batch_exit_code ${CMAKE_CURRENT_BINARY_DIR}/batch_exit_code_work
+           WORKING_DIRECTORY ${REHABSIM_ROOT})
+  add_test(NAME batch_bad_shard_is_a_usage_error
+           COMMAND bash -c "$<TARGET_FILE:rehabsim> batch tests/batch/data/load_sweep.rehab --shard 3/2 -o \"$1\" 2> /dev/null; test $? = 2"
+                   batch_bad_shard ${CMAKE_CURRENT_BINARY_DIR}/batch_bad_shard_work
+           WORKING_DIRECTORY ${REHABSIM_ROOT})
+endif()
