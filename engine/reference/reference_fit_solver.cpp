@@ -74,8 +74,11 @@ IpoptOutcome solveFitProblem(const Ipopt::SmartPtr<ReferenceFitProblem>& problem
   options->SetIntegerValue("mumps_mem_percent", 5);
   if (!settings.derivative_test.empty()) {
     options->SetStringValue("derivative_test", settings.derivative_test);
+    // Forward differences with step 1e-7: truncation errors of the torque
+    // rows' Hessians are ~2e-5 relative, rounding noise of the objective's
+    // (large, deg^2) gradient ~1e-4 absolute; a wrong term is far above 1e-3.
     options->SetNumericValue("derivative_test_perturbation", 1.0e-7);
-    options->SetNumericValue("derivative_test_tol", 1.0e-4);
+    options->SetNumericValue("derivative_test_tol", 1.0e-3);
   }
   Ipopt::ApplicationReturnStatus status = app->Initialize();
   if (status == Ipopt::Solve_Succeeded) status = app->OptimizeTNLP(problem);
