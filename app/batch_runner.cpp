@@ -1,13 +1,12 @@
 #include "app/batch_runner.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include "app/batch_plan.h"
 #include "app/batch_progress.h"
@@ -87,6 +86,21 @@ io::BatchRow executeRun(const PlannedRun& run, std::size_t slot, const BatchOpti
   return row;
 }
 
+// Slots of `runs` by expected cost, largest first (ties: batch order). The
+// cost of a run is its number of control samples, duration / Ts; an invalid
+// run costs nothing.
+std::vector<std::size_t> longestFirst(const std::vector<const PlannedRun*>& runs) {
+  std::vector<double> samples(runs.size(), 0.0);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::optional<Scenario>& s = runs[i]->scenario;
+    if (s) samples[i] = s->duration_s() / s->simulation.sample_time_s;
+  }
+  std::vector<std::size_t> order(runs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return samples[a] > samples[b]; });
+  return order;
+}
+
 }  // namespace
 
 bool parseShard(const std::string& text, int& shard_index, int& shard_count, std::string& error) {
@@ -157,18 +171,24 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err) 
 
   // Each run owns its plant and writes its own folder; rows land in their
   // slot, so the summary keeps the batch order whatever the scheduling.
+  // Workers take the longest runs first (greedy list scheduling), so a long
+  // run started last does not leave the other cores idle at the end.
   std::vector<io::BatchRow> rows(mine.size());
+  const std::vector<std::size_t> order = longestFirst(mine);
+  std::atomic<std::size_t> next{0};
   BatchProgress progress(err, mine.size(), options.interactive);
   tbb::task_arena arena(options.jobs > 0 ? options.jobs : tbb::task_arena::automatic);
   arena.execute([&] {
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, mine.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-            rows[i] = executeRun(*mine[i], i, options, progress);
-          }
-        },
-        tbb::simple_partitioner());
+    tbb::task_group workers;
+    for (int w = 0; w < arena.max_concurrency(); ++w) {
+      workers.run([&] {
+        for (std::size_t k = next++; k < order.size(); k = next++) {
+          const std::size_t slot = order[k];
+          rows[slot] = executeRun(*mine[slot], slot, options, progress);
+        }
+      });
+    }
+    workers.wait();
   });
   progress.finish();
 

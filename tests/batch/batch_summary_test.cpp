@@ -51,7 +51,8 @@ TEST(BatchSummary, JsonReadsBackExactly) {
   BatchSummary s = twoRows();
   s.shard_index = 2;
   s.shard_count = 5;
-  const fs::path file = fs::temp_directory_path() / ("rehabsim_batch_summary_roundtrip_" + std::to_string(getpid()) + ".json");
+  const fs::path file =
+      fs::temp_directory_path() / ("rehabsim_batch_summary_roundtrip_" + std::to_string(getpid()) + ".json");
   {
     std::ofstream out(file, std::ios::binary);
     out << batchSummaryJson(s);
@@ -71,7 +72,8 @@ TEST(BatchSummary, JsonReadsBackExactly) {
 }
 
 TEST(BatchSummary, ABadSummaryFileIsAnErrorNamingIt) {
-  const fs::path file = fs::temp_directory_path() / ("rehabsim_batch_summary_bad_" + std::to_string(getpid()) + ".json");
+  const fs::path file =
+      fs::temp_directory_path() / ("rehabsim_batch_summary_bad_" + std::to_string(getpid()) + ".json");
   {
     std::ofstream out(file, std::ios::binary);
     out << "{\"total_runs\": 2, \"runs\": [{\"index\": 0}]}";
