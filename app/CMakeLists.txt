@@ -9,6 +9,9 @@ if(TARGET rehabsim_render)
   target_link_libraries(rehabsim_app_lib PUBLIC rehabsim_render)
 endif()
 target_compile_definitions(rehabsim_app_lib PUBLIC REHABSIM_VERSION="${PROJECT_VERSION}")
+# Built-in gait profiles (io/gait_loader.h); the environment variable
+# REHABSIM_GAIT_DATA overrides it at run time.
+target_compile_definitions(rehabsim_app_lib PUBLIC REHABSIM_GAIT_DATA_DIR="${REHABSIM_ROOT}/gait_data")
 
 add_executable(rehabsim main.cpp)
 target_link_libraries(rehabsim PRIVATE rehabsim_app_lib)
