@@ -34,14 +34,20 @@ void FourierSeries::basis(int N, double T, double t, double* value, double* firs
 }
 
 ReferencePoint FourierSeries::at(double t) const {
-  const int n = coefficientCount(harmonics_);
-  std::vector<double> b0(n), b1(n), b2(n);
-  basis(harmonics_, period_s_, t, b0.data(), b1.data(), b2.data());
+  // The same sums as basis(), without storing the basis (called every control step).
+  const int N = harmonics_;
+  const double w = 2.0 * units::kPi / period_s_;
+  const double tau = t - period_s_ * std::floor(t / period_s_);
   ReferencePoint p;
-  for (int i = 0; i < n; ++i) {
-    p.angle_rad += coefficients_[i] * b0[i];
-    p.velocity_rad_s += coefficients_[i] * b1[i];
-    p.acceleration_rad_s2 += coefficients_[i] * b2[i];
+  p.angle_rad = coefficients_[0];
+  for (int k = 1; k <= N; ++k) {
+    const double kw = k * w;
+    const double c = std::cos(kw * tau);
+    const double s = std::sin(kw * tau);
+    const double a = coefficients_[k], b = coefficients_[N + k];
+    p.angle_rad += a * c + b * s;
+    p.velocity_rad_s += kw * (b * c - a * s);
+    p.acceleration_rad_s2 -= kw * kw * (a * c + b * s);
   }
   return p;
 }

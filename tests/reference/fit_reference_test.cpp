@@ -107,6 +107,15 @@ TEST(FitReference, VelocityLimitTooLowIsInfeasible) {
   EXPECT_NE(fit.message.find("knee velocity"), std::string::npos) << fit.message;
 }
 
+TEST(FitReference, AWeakerExoskeletonIsInfeasible) {
+  Scenario s = paperScenario(0.5, true);
+  for (Joint j : kJoints) s.exoskeleton.actuators[j].muscles_per_side = 2;  // default: 5
+  const FitResult fit = fitReference(s, testing::defaultProfile());
+  EXPECT_FALSE(fit.feasible);
+  EXPECT_NE(fit.message.find("torque needs"), std::string::npos) << fit.message;
+  EXPECT_GT(fit.summary.torque_fraction.knee, 0.8);  // the shape's need, beyond the limit
+}
+
 TEST(FitReference, RelaxFindsTheLargestScaleThatFits) {
   Scenario s = paperScenario(0.5, true);
   s.load.ramp_to_N = 150.0;

@@ -129,3 +129,26 @@ TEST(FourierFit, DerivativeCheckerRunsOnEveryConstraint) {
 
 }  // namespace
 }  // namespace rehab
+
+namespace rehab {
+namespace {
+
+TEST(FourierSeries, EvaluationAgreesWithItsBasis) {
+  const FourierSeries q(3.0, {0.1, 0.3, -0.2, 0.05, 0.2, 0.1, -0.04});
+  double b0[7], b1[7], b2[7];
+  for (double t : {0.0, 0.4, 2.9, 11.0}) {
+    FourierSeries::basis(3, 3.0, t, b0, b1, b2);
+    double v = 0, d = 0, dd = 0;
+    for (int i = 0; i < 7; ++i) {
+      v += q.coefficients()[i] * b0[i];
+      d += q.coefficients()[i] * b1[i];
+      dd += q.coefficients()[i] * b2[i];
+    }
+    EXPECT_NEAR(q.at(t).angle_rad, v, 1e-14);
+    EXPECT_NEAR(q.at(t).velocity_rad_s, d, 1e-13);
+    EXPECT_NEAR(q.at(t).acceleration_rad_s2, dd, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace rehab
