@@ -54,11 +54,9 @@ const ConstraintReport& ReferenceCheck::of(ConstraintKind kind, Joint joint) con
 }
 
 const ConstraintReport& ReferenceCheck::mostViolated() const {
-  auto relative = [](const ConstraintReport& r) {
-    return r.kind == ConstraintKind::Range ? r.excess / std::max(1e-12, std::fabs(r.limit) + 1.0) : r.excess / r.limit;
-  };
+  // usage - 1 is the excess relative to the limit (for the range: to the half span).
   return *std::max_element(worst.begin(), worst.end(),
-                           [&](const ConstraintReport& a, const ConstraintReport& b) { return relative(a) < relative(b); });
+                           [](const ConstraintReport& a, const ConstraintReport& b) { return a.usage < b.usage; });
 }
 
 bool ReferenceCheck::satisfied(double relative_tolerance) const {

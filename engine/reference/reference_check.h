@@ -42,7 +42,7 @@ std::string describe(const ConstraintReport& report);
 struct ReferenceCheck {
   std::vector<ConstraintReport> worst;  // one per kind and joint
   const ConstraintReport& of(ConstraintKind kind, Joint joint) const;
-  // The report with the largest excess relative to its limit.
+  // The report with the largest usage (excess relative to its limit).
   const ConstraintReport& mostViolated() const;
   // All excesses <= tolerance * limit (range: <= 0, the hard limit).
   bool satisfied(double relative_tolerance) const;

@@ -2,6 +2,7 @@
 
 #include <cstdarg>
 #include <cstdio>
+#include <mutex>
 
 #include <coin/IpIpoptApplication.hpp>
 #include <coin/IpSolveStatistics.hpp>
@@ -56,6 +57,11 @@ std::string statusName(Ipopt::ApplicationReturnStatus status) {
 }  // namespace
 
 IpoptOutcome solveFitProblem(const Ipopt::SmartPtr<ReferenceFitProblem>& problem, const IpoptSettings& settings) {
+  // Debian's Ipopt solves its linear systems with sequential MUMPS, whose
+  // MPI stand-in keeps global state: two solves at once (parallel batch runs)
+  // corrupt each other. A fit takes milliseconds, so solves are serialised.
+  static std::mutex ipopt_mutex;
+  std::lock_guard<std::mutex> one_solve_at_a_time(ipopt_mutex);
   IpoptOutcome outcome;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = new Ipopt::IpoptApplication(false);  // no console output
   if (settings.capture_log) {
