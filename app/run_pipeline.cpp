@@ -7,6 +7,7 @@
 #include "engine/sim/simulation.h"
 #include "io/run_files.h"
 #include "io/staged_output.h"
+#include "render/run_visuals.h"
 
 namespace rehab::app {
 
@@ -29,6 +30,11 @@ PipelineResult runPipeline(const Scenario& scenario, const std::filesystem::path
     out.writeText("run.json", io::runJson(run.record));
     if (!scenario.source_text.empty()) out.writeText("scenario.rehab", scenario.source_text);
     writeReferenceFiles(scenario, reference, out);
+    if (wanted.motion || wanted.plots || wanted.report || wanted.frames) {
+      render::RunVisualsInput visuals{run.record, run.metrics, scenario.source_text, {}, wanted};
+      for (const auto& [label, value] : reference.summary_rows) visuals.fit_summary.push_back({label, value});
+      render::writeRunVisuals(visuals, out);
+    }
     out.commit();
 
     result.metrics = run.metrics;
