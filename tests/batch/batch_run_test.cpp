@@ -54,6 +54,25 @@ TEST(Batch, AFailingRunIsReportedAndTheOthersComplete) {
   fs::remove_all(out);
 }
 
+TEST(Batch, DivergingRunsFailWithTheirReasonAndLeaveNoMetrics) {
+  const fs::path out = freshFolder("out");
+  BatchOptions options = optionsFor({dataFile("load_sweep.rehab")}, out, 2);
+  // Every run: a 40 ms sample time makes the loop unstable; --set reaches all runs.
+  options.overrides = {"simulation.sample_time=40ms", "simulation.duration=5s"};
+  const BatchRun run = runBatchOf(options);
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  const io::BatchSummary summary = io::readBatchSummaryJson(out / "summary.json");
+  ASSERT_EQ(summary.rows.size(), 3u);
+  for (const io::BatchRow& row : summary.rows) {
+    EXPECT_FALSE(row.ok);
+    EXPECT_FALSE(fs::exists(out / "load_sweep" / row.run_id / "metrics.json"));
+  }
+  EXPECT_NE(summary.rows[0].reason.find("diverged at t = "), std::string::npos) << summary.rows[0].reason;
+  EXPECT_NE(summary.rows[1].reason.find("diverged at t = "), std::string::npos) << summary.rows[1].reason;
+  EXPECT_NE(run.out.find("3 runs, 0 ok, 3 failed"), std::string::npos) << run.out;
+  fs::remove_all(out);
+}
+
 TEST(Batch, TheSummaryIsTheSameWhateverTheThreadCount) {
   const std::vector<std::string> files = {dataFile("frequency_sweep.rehab"), dataFile("load_sweep.rehab")};
   const fs::path one = freshFolder("j1");
