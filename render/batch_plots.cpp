@@ -49,6 +49,7 @@ std::vector<NamedFigure> batchFigures(const std::vector<BatchRunSummary>& runs) 
       p.title = std::string(j == Joint::Hip ? "Hip " : "Knee ") + metric.title;
       p.y_label = metric.unit_label;
       p.y_from_zero = true;
+      p.bar_legend = f.panels.empty();  // the controllers' colours once, on the first panel
       BarGroups& b = p.bars;
       b.categories = conditions;
       b.series = controllers;

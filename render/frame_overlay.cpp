@@ -54,11 +54,6 @@ void drawStatePanel(cairo_t* cr, const Image& f, const OverlayText& t, double em
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   cairo_move_to(cr, col[0], y);
   cairo_show_text(cr, ("t = " + format("%.2f", t.time_s) + " s").c_str());
-  if (!t.title.empty()) {
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
-    showRight(cr, col[3], y, t.title);
-  }
   y += line;
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
@@ -135,9 +130,22 @@ void drawOverlay(Image& frame, const OverlayText& t) {
   drawGhostLegend(cr, frame, em);
   drawPressureScale(cr, frame, em, t.max_pressure_Pa);
   if (t.load_N > 0.5) {
+    // Centred under the arrow's tip (the foot is beside the arrow, in front).
     setColour(cr, palette::kLoad);
-    cairo_move_to(cr, t.load_label_px.x + 0.6 * em, t.load_label_px.y);
-    cairo_show_text(cr, format("%.0f N", t.load_N).c_str());
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
+    const std::string label = format("%.0f N", t.load_N);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, label.c_str(), &e);
+    cairo_move_to(cr, t.load_label_px.x - e.x_advance / 2, t.load_label_px.y + 1.1 * em);
+    cairo_show_text(cr, label.c_str());
+  }
+  if (!t.title.empty()) {
+    // The scenario name along the bottom edge, on the floor.
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_source_rgb(cr, 0.30, 0.30, 0.30);
+    cairo_set_font_size(cr, 0.8 * em);
+    showRight(cr, frame.width - 0.8 * em, frame.height - 0.35 * em, t.title);
+    cairo_set_font_size(cr, em);
   }
   cairo_destroy(cr);
   cairo_surface_flush(surface);

@@ -34,7 +34,7 @@ const Image& FrameRenderer::render(const RunSample& sample) {
     text.reference_rad[j] = sample.joint[j].reference_rad;
   }
   text.load_N = sample.load_N;
-  const Point2 tip{scene.pose.load_point.x, scene.pose.load_point.y - 0.5 * loadArrowLength_m(layout_, sample.load_N)};
+  const Point2 tip{scene.pose.load_point.x, scene.pose.load_point.y - loadArrowLength_m(layout_, sample.load_N)};
   text.load_label_px = worldToPixel(layout_, frame.width, frame.height, tip);
   text.max_pressure_Pa = max_pressure_Pa_;
   drawOverlay(frame, text);

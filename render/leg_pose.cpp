@@ -68,6 +68,12 @@ void placePams(const RunRecord& r, const RunSample* s, LegPose& p, double hip_an
   }
 }
 
+// Height of the bracket the hip muscles hang from: their rest length, the
+// cable and an end fitting above the hip axis.
+double hipMuscleBracketY_m(const RunRecord& r) {
+  return std::max(r.muscle_rest_length_m.hip, 0.05) + kCableLength_m + 0.03;
+}
+
 }  // namespace
 
 Point2 segmentDirection(double direction_rad) { return {std::sin(direction_rad), -std::cos(direction_rad)}; }
@@ -81,13 +87,13 @@ double pamDiameter_m(double length_m, double rest_length_m, double rest_diameter
 
 LegPose legPose(const RunRecord& record, const RunSample& sample) {
   LegPose p = segments(record, sample.joint.hip.angle_rad, sample.joint.knee.angle_rad);
-  placePams(record, &sample, p, sceneLayout(record, 4, 3).hip_anchor_y_m);
+  placePams(record, &sample, p, hipMuscleBracketY_m(record));
   return p;
 }
 
 LegPose referencePose(const RunRecord& record, const RunSample& sample) {
   LegPose p = segments(record, sample.joint.hip.reference_rad, sample.joint.knee.reference_rad);
-  placePams(record, nullptr, p, sceneLayout(record, 4, 3).hip_anchor_y_m);
+  placePams(record, nullptr, p, hipMuscleBracketY_m(record));
   return p;
 }
 
@@ -95,9 +101,8 @@ SceneLayout sceneLayout(const RunRecord& r, int width_px, int height_px) {
   SceneLayout s;
   s.reach_m = std::max(0.2, r.thigh_length_m + r.shank_length_m + r.ankle_height_m);
   s.floor_y_m = -1.12 * s.reach_m;
-  s.stand_x_m = -0.32 * s.reach_m;
-  const double longest_rest = std::max(r.muscle_rest_length_m.hip, 0.05);
-  s.hip_anchor_y_m = longest_rest + kCableLength_m + 0.03;
+  s.stand_x_m = -0.62 * s.reach_m;  // behind the heel at hip -13.5 deg, knee -40 deg
+  s.hip_anchor_y_m = hipMuscleBracketY_m(r);
   // The leg swings about the hip: forward up to about 0.75 reach (load arrow,
   // toes), backward to the stand; the hip muscles sit above it.
   double x_min = s.stand_x_m - 0.12 * s.reach_m;

@@ -157,10 +157,13 @@ void drawBars(cairo_t* cr, const Mapping& m, const BarGroups& b) {
       }
     }
   }
-  // Category labels under the axis.
+}
+
+void drawCategoryLabels(cairo_t* cr, const Mapping& m, const BarGroups& b) {
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
   font(cr, kFont_pt);
-  for (std::size_t c = 0; c < groups; ++c) {
+  const double group_w = m.a.w / b.categories.size();
+  for (std::size_t c = 0; c < b.categories.size(); ++c) {
     text(cr, m.a.x + (c + 0.5) * group_w, m.a.y + m.a.h + 11.0, b.categories[c], 0.5);
   }
 }
@@ -169,18 +172,35 @@ struct LegendEntry {
   std::string label;
   Rgb colour;
   enum Kind { Line, Dashed, Patch } kind;
+  double alpha = 1.0;
 };
 
-void drawLegend(cairo_t* cr, const std::vector<LegendEntry>& entries, double right_x, double baseline) {
+// The legend in one row, right-aligned at right_x on `baseline`, in the
+// title row. When it would run into the title (narrow panels), it goes
+// instead into the plot area's top right corner on a white box.
+void drawLegend(cairo_t* cr, const std::vector<LegendEntry>& entries, double right_x, double baseline,
+                double title_end_x, double area_top) {
+  if (entries.empty()) return;
   font(cr, kFont_pt - 0.5);
   const double swatch = 14.0, gap = 4.0, spacing = 10.0;
   double width = 0;
   for (const LegendEntry& e : entries) width += swatch + gap + textWidth(cr, e.label) + spacing;
   double x = right_x - width + spacing;
+  if (x < title_end_x + 12.0) {
+    x = right_x - width + spacing - 4.0;
+    baseline = area_top + 12.0;
+    cairo_rectangle(cr, x - 4.0, area_top + 3.0, width - spacing + 8.0, 13.0);
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
+    cairo_set_line_width(cr, 0.5);
+    cairo_stroke(cr);
+    font(cr, kFont_pt - 0.5);
+  }
   for (const LegendEntry& e : entries) {
     if (e.kind == LegendEntry::Patch) {
       cairo_rectangle(cr, x, baseline - 6.5, swatch, 7.0);
-      setColour(cr, e.colour, 0.45);
+      setColour(cr, e.colour, e.alpha);
       cairo_fill(cr);
     } else {
       cairo_move_to(cr, x, baseline - 3.0);
@@ -209,6 +229,7 @@ void drawPanel(cairo_t* cr, const Panel& p, Area cell) {
   if (categorical) {
     x0 = 0.0;
     x1 = 1.0;
+    if (p.bar_legend) y1 += 0.16 * (y1 - y0);  // headroom for a legend inside the area
   }
   const Mapping m{a, x0, x1, y0, y1};
   const Ticks xt = niceTicks(x0, x1, 8), yt = niceTicks(y0, y1, 5);
@@ -268,6 +289,7 @@ void drawPanel(cairo_t* cr, const Panel& p, Area cell) {
     cairo_stroke(cr);
     text(cr, a.x - 3.5, m.py(v) + 3.0, tickLabel(v, yt.step), 1.0);
   }
+  if (categorical) drawCategoryLabels(cr, m, p.bars);
   if (!categorical) {
     for (double v : xt.values) {
       cairo_move_to(cr, m.px(v), a.y + a.h);
@@ -286,19 +308,20 @@ void drawPanel(cairo_t* cr, const Panel& p, Area cell) {
   }
   font(cr, kTitleFont_pt, true);
   text(cr, a.x, a.y - 7.0, p.title);
+  const double title_end = a.x + textWidth(cr, p.title);
 
   std::vector<LegendEntry> legend;
   for (const BandSeries& b : p.bands)
-    if (!b.label.empty()) legend.push_back({b.label, b.colour, LegendEntry::Patch});
+    if (!b.label.empty()) legend.push_back({b.label, b.colour, LegendEntry::Patch, std::min(1.0, 1.6 * b.alpha)});
   for (const LineSeries& l : p.lines)
     if (!l.label.empty()) legend.push_back({l.label, l.colour, l.dashed ? LegendEntry::Dashed : LegendEntry::Line});
   for (const ReferenceLine& r : p.reference_lines)
     if (!r.label.empty()) legend.push_back({r.label, r.colour, r.dashed ? LegendEntry::Dashed : LegendEntry::Line});
-  if (categorical)
+  if (categorical && p.bar_legend)
     for (std::size_t s = 0; s < p.bars.series.size(); ++s)
       legend.push_back({p.bars.series[s], s < p.bars.colours.size() ? p.bars.colours[s] : Rgb{0.3, 0.3, 0.3},
                         LegendEntry::Patch});
-  drawLegend(cr, legend, a.x + a.w, a.y - 7.0);
+  drawLegend(cr, legend, a.x + a.w, a.y - 7.0, title_end, a.y);
 }
 
 void drawFigure(cairo_t* cr, const Figure& f) {

@@ -53,6 +53,7 @@ struct Panel {
   std::vector<ReferenceLine> reference_lines;
   BarGroups bars;       // used when it has categories (then x is categorical)
   bool y_from_zero = false;  // include 0 in the y range
+  bool bar_legend = true;    // list the bar series in the legend
 };
 
 struct Figure {
