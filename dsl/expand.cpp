@@ -1,6 +1,7 @@
 #include "dsl/expand.h"
 
 #include <cctype>
+#include <limits>
 #include <set>
 
 #include "dsl/checker.h"
@@ -40,6 +41,26 @@ std::string lastPart(const std::string& key) {
 
 std::string twoDigits(std::size_t n) { return (n < 10 ? "0" : "") + std::to_string(n); }
 
+// A run keeps at most this many diagnostics of its own (a file with many
+// sessions and sweeps could otherwise repeat the same ones in every run).
+constexpr int kMaxRunDiagnostics = 50;
+
+// Appends `from` to `to`, leaving out what `seen` already holds.
+void appendNew(Diagnostics& to, const Diagnostics& from, std::set<std::string>& seen, int limit) {
+  for (const Diagnostic& d : from.all()) {
+    if (static_cast<int>(to.all().size()) >= limit) return;
+    const std::string key = d.location.file + ":" + std::to_string(d.location.line) + ":" +
+                            std::to_string(d.location.column) + ":" + std::to_string(static_cast<int>(d.severity)) +
+                            d.message;
+    if (!seen.insert(key).second) continue;
+    switch (d.severity) {
+      case Severity::Error: to.error(d.location, d.message); break;
+      case Severity::Warning: to.warning(d.location, d.message); break;
+      case Severity::Note: to.note(d.location, d.message); break;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<ScenarioRun> expandRuns(const Document& doc, const std::vector<Assignment>& overrides,
@@ -73,9 +94,16 @@ std::vector<ScenarioRun> expandRuns(const Document& doc, const std::vector<Assig
 
   std::vector<ScenarioRun> runs;
   std::set<std::string> ids;
+  std::set<std::string> reported;  // what `diagnostics` already holds from the runs
   const std::string base_id = slug(doc.name).empty() ? "scenario" : slug(doc.name);
   for (std::size_t s = 0; s < sessions; ++s) {
     const Session* session = doc.has_protocol ? &doc.sessions[s] : nullptr;
+    // The session's settings on top of the common part, once for all its runs.
+    RunState session_state = base;
+    Diagnostics session_diagnostics;
+    if (session) {
+      for (const Assignment& a : session->assignments) applyAssignment(session_state, a, session_diagnostics);
+    }
     for (std::size_t combination = 0; combination < combinations; ++combination) {
       // Mixed-radix digits of `combination`, the last sweep varying fastest.
       std::vector<std::size_t> pick(sweeps.size());
@@ -86,11 +114,11 @@ std::vector<ScenarioRun> expandRuns(const Document& doc, const std::vector<Assig
       }
 
       ScenarioRun run;
-      RunState state = base;
+      RunState state = session_state;
+      Diagnostics own;
       std::string id = base_id;
       std::string name = doc.name;
       if (session) {
-        for (const Assignment& a : session->assignments) applyAssignment(state, a, run.diagnostics);
         run.settings.emplace_back("session", session->name);
         id += "_s" + twoDigits(s + 1) + (slug(session->name).empty() ? "" : "-" + slug(session->name));
         name += ": " + session->name;
@@ -102,14 +130,14 @@ std::vector<ScenarioRun> expandRuns(const Document& doc, const std::vector<Assig
         a.value = axis.values[pick[k]];
         a.location = a.value.has_label ? a.value.label_location : a.value.location;  // checks point at the value
         a.scope = -1;
-        applyAssignment(state, a, run.diagnostics);
+        applyAssignment(state, a, own);
         const std::string shown = a.value.has_label ? a.value.label : a.value.source;
         run.settings.emplace_back(axis.key.key, shown);
         id += "_" + slug(lastPart(axis.key.key)) + "-" + slug(shown);
         described += (described.empty() ? "" : ", ") + lastPart(axis.key.key) + " = " + shown;
       }
-      for (const Assignment& o : overrides) applyAssignment(state, o, run.diagnostics);
-      finishRun(state, doc.name_location, run.diagnostics);
+      for (const Assignment& o : overrides) applyAssignment(state, o, own);
+      finishRun(state, doc.name_location, own);
 
       if (!described.empty()) name += " [" + described + "]";
       // Distinct values can share a slug ("0.5 Hz", "0.5Hz"): number the later ones.
@@ -119,8 +147,12 @@ std::vector<ScenarioRun> expandRuns(const Document& doc, const std::vector<Assig
       run.id = unique;
       state.scenario.name = name;
       run.scenario = std::move(state.scenario);
-      run.valid = base_ok && !run.diagnostics.hasErrors();
-      diagnostics.append(run.diagnostics);
+      std::set<std::string> in_run;
+      appendNew(run.diagnostics, session_diagnostics, in_run, kMaxRunDiagnostics);
+      appendNew(run.diagnostics, own, in_run, kMaxRunDiagnostics);
+      run.valid = base_ok && !session_diagnostics.hasErrors() && !own.hasErrors();
+      appendNew(diagnostics, session_diagnostics, reported, std::numeric_limits<int>::max());
+      appendNew(diagnostics, own, reported, std::numeric_limits<int>::max());
       runs.push_back(std::move(run));
     }
   }

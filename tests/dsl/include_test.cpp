@@ -111,3 +111,23 @@ TEST(Include, MainFileThatCannotBeRead) {
 
 }  // namespace
 }  // namespace rehab::dsl
+
+namespace rehab::dsl {
+namespace {
+
+TEST(Include, FanOutIsBounded) {
+  // Every file includes two further files: without a bound, 2^32 reads.
+  LoadOptions options;
+  int reads = 0;
+  options.read_file = [&reads](const std::filesystem::path&) -> std::optional<std::string> {
+    ++reads;
+    return std::string("include \"a/x.rehab\"\ninclude \"b/x.rehab\"\n");
+  };
+  const LoadResult r = loadScenarioFile("x.rehab", options);
+  EXPECT_FALSE(r.ok());
+  EXPECT_LE(reads, 258);
+  EXPECT_NE(r.formattedDiagnostics().find("more than 256 includes"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rehab::dsl

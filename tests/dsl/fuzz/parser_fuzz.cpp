@@ -10,9 +10,15 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   rehab::dsl::LoadOptions options;
-  // Every include reads the input itself, so include chains, cycles and the
-  // include limits are exercised without touching the file system.
-  options.read_file = [&text](const std::filesystem::path&) { return std::optional<std::string>(text); };
+  // The first includes read the input itself, so include chains and cycles
+  // are exercised without touching the file system; later ones fail (the
+  // library's own include limits are tested by the unit tests), which keeps
+  // a self-including input cheap enough for many runs per second.
+  int reads = 0;
+  options.read_file = [&text, &reads](const std::filesystem::path&) -> std::optional<std::string> {
+    if (++reads > 8) return std::nullopt;
+    return text;
+  };
   // The first line doubles as a command-line override.
   options.overrides.push_back(text.substr(0, text.find('\n')));
   const rehab::dsl::LoadResult result = rehab::dsl::loadScenarioText(text, "fuzz.rehab", "/nonexistent", options);
