@@ -53,11 +53,26 @@ TEST(RunPipeline, ADivergingRunLeavesNoFiles) {
 
 TEST(RunPipeline, AnImpossibleStartPoseIsAClearError) {
   Scenario s;
+  s.reference.source = ReferenceSource::Analytic;  // no fit to refuse the load first
   s.load.kind = LoadKind::Constant;
   s.load.constant_N = 1500.0;
   const PipelineResult r = runPipeline(s, freshFolder("impossible"), {true, {}});
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("cannot hold the start pose"), std::string::npos) << r.error;
+}
+
+TEST(RunPipeline, AnInfeasibleReferenceSaysWhichConstraintWhereAndByHowMuch) {
+  Scenario s;
+  s.load.kind = LoadKind::Constant;
+  s.load.constant_N = 1500.0;
+  const fs::path folder = freshFolder("infeasible");
+  const PipelineResult r = runPipeline(s, folder, {true, {}});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.error.rfind("reference fit infeasible: ", 0), 0u) << r.error;
+  EXPECT_NE(r.error.find("torque"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("% of the cycle"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("over by"), std::string::npos) << r.error;
+  EXPECT_FALSE(fs::exists(folder / "metrics.json"));
 }
 
 }  // namespace
