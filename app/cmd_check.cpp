@@ -42,7 +42,9 @@ void addCheckCommand(CLI::App& root, Action& action) {
   auto files = std::make_shared<std::vector<std::string>>();
   auto overrides = std::make_shared<std::vector<std::string>>();
   sub->add_option("files", *files, "Scenario files (.rehab)")->required();
-  sub->add_option("--set", *overrides, "Override a setting, e.g. --set gait.frequency=0.5Hz (repeatable)");
+  // One value per --set, so that files may follow it.
+  sub->add_option("--set", *overrides, "Override a setting, e.g. --set gait.frequency=0.5Hz (repeatable)")
+      ->allow_extra_args(false);
   sub->callback([&action, files, overrides] {
     action = [files, overrides] { return checkScenarioFiles(*files, *overrides, std::cout, std::cerr); };
   });

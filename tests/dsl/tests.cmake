@@ -7,6 +7,10 @@ if(TARGET rehabsim)
   add_test(NAME dsl_check_invalid_fails COMMAND rehabsim check several_errors.rehab
            WORKING_DIRECTORY ${REHABSIM_ROOT}/tests/dsl/invalid)
   set_tests_properties(dsl_check_invalid_fails PROPERTIES WILL_FAIL TRUE)
+  # --set takes one value, so files may follow it; a swept key set there is no longer swept.
+  add_test(NAME dsl_check_set_override
+           COMMAND rehabsim check --set gait.frequency=0.5Hz ${REHABSIM_ROOT}/scenarios/paper.rehab)
+  set_tests_properties(dsl_check_set_override PROPERTIES PASS_REGULAR_EXPRESSION "paper.rehab: OK, 4 runs")
 endif()
 
 # libFuzzer run of the parser. libFuzzer needs clang, so the fuzzer is built
