@@ -130,14 +130,20 @@ void drawOverlay(Image& frame, const OverlayText& t) {
   drawGhostLegend(cr, frame, em);
   drawPressureScale(cr, frame, em, t.max_pressure_Pa);
   if (t.load_N > 0.5) {
-    // Centred under the arrow's tip (the foot is beside the arrow, in front).
-    setColour(cr, palette::kLoad);
+    // Left of the arrow's tip (the foot points forward, to the right), with
+    // a white halo so that it stays readable over the heel or the stand.
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_BOLD);
     const std::string label = format("%.0f N", t.load_N);
     cairo_text_extents_t e;
     cairo_text_extents(cr, label.c_str(), &e);
-    cairo_move_to(cr, t.load_label_px.x - e.x_advance / 2, t.load_label_px.y + 1.1 * em);
-    cairo_show_text(cr, label.c_str());
+    cairo_move_to(cr, t.load_label_px.x - e.x_advance - 0.5 * em, t.load_label_px.y);
+    cairo_text_path(cr, label.c_str());
+    cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+    cairo_set_line_width(cr, 0.25 * em);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_stroke_preserve(cr);
+    setColour(cr, palette::kLoad);
+    cairo_fill(cr);
   }
   if (!t.title.empty()) {
     // The scenario name along the bottom edge, on the floor.
