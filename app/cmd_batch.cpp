@@ -21,7 +21,9 @@ void addBatchCommand(CLI::App& root, Action& action) {
       ->required();
   sub->add_option("-j,--jobs", options->jobs, "Runs at once (default: all cores)")->check(CLI::PositiveNumber);
   sub->add_option("-o,--output", options->output, "Output folder")->capture_default_str();
-  sub->add_option("--set", options->overrides, "Override a setting of every run, e.g. --set simulation.duration=2s");
+  // One value per --set, so that files may follow it.
+  sub->add_option("--set", options->overrides, "Override a setting of every run, e.g. --set simulation.duration=2s")
+      ->allow_extra_args(false);
   sub->add_flag("--resume", options->resume, "Skip runs whose folder is complete (holds metrics.json)");
   sub->add_option("--shard", *shard,
                   "Run only shard K of N (1-based; runs with batch index = K-1 mod N) and write "

@@ -13,6 +13,12 @@ if(TARGET rehabsim)
            COMMAND bash -c "$<TARGET_FILE:rehabsim> batch tests/batch/data/load_sweep.rehab -j 2 -o \"$1\" > /dev/null 2>&1; test $? = 1"
                    batch_exit_code ${CMAKE_CURRENT_BINARY_DIR}/batch_exit_code_work
            WORKING_DIRECTORY ${REHABSIM_ROOT})
+  # One value per --set: the file after it is a scenario file, and the
+  # override reaches the run (40 ms diverges: 3 failed runs).
+  add_test(NAME batch_files_may_follow_set
+           COMMAND bash -c "$<TARGET_FILE:rehabsim> batch --set simulation.sample_time=40ms tests/batch/data/load_sweep.rehab -o \"$1\" > /dev/null 2>&1; test $? = 3"
+                   batch_files_after_set ${CMAKE_CURRENT_BINARY_DIR}/batch_files_after_set_work
+           WORKING_DIRECTORY ${REHABSIM_ROOT})
   add_test(NAME batch_bad_shard_is_a_usage_error
            COMMAND bash -c "$<TARGET_FILE:rehabsim> batch tests/batch/data/load_sweep.rehab --shard 3/2 -o \"$1\" 2> /dev/null; test $? = 2"
                    batch_bad_shard ${CMAKE_CURRENT_BINARY_DIR}/batch_bad_shard_work
