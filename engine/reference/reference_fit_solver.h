@@ -23,6 +23,7 @@ struct IpoptOutcome {
 
 // Solves the fit problem with Ipopt (MUMPS, exact Hessian). Ipopt writes
 // nothing to the console: no console journal, print_level 0, sb yes.
+// Thread-safe: solves are serialised (sequential MUMPS has global state).
 IpoptOutcome solveFitProblem(const Ipopt::SmartPtr<ReferenceFitProblem>& problem, const IpoptSettings& settings);
 
 }  // namespace rehab
