@@ -29,8 +29,8 @@ void addRunCommand(CLI::App& root, Action& action) {
       if (!load.ok) return kExitFailure;
       const Scenario& scenario = load.scenario;
       PipelineOptions pipeline;
-      ProgressLine progress(std::cerr, scenario.name, !*quiet && isatty(STDERR_FILENO));
-      pipeline.progress = [&progress](double fraction) { progress.update(fraction); };
+      ProgressLine progress(std::cerr, scenario.name, isatty(STDERR_FILENO));
+      if (!*quiet) pipeline.progress = [&progress](double fraction) { progress.update(fraction); };
       const PipelineResult result = runPipeline(scenario, *output, pipeline);
       progress.finish();
       if (!result.ok) {

@@ -32,8 +32,6 @@ std::string number(double value) {
 bool shortcutOverrides(const ScenarioOptions& o, std::vector<std::string>& overrides, std::string& error) {
   if (!o.controller.empty()) overrides.push_back("controller.kind=" + o.controller);
   if (o.frequency_Hz > 0.0) overrides.push_back("gait.frequency=" + number(o.frequency_Hz) + " Hz");
-  if (o.cycles > 0.0) overrides.push_back("gait.cycles=" + number(o.cycles));
-  if (o.duration_s > 0.0) overrides.push_back("simulation.duration=" + number(o.duration_s) + " s");
   if (o.load.empty()) return true;
   if (o.load == "none") {
     overrides.push_back("load=none");
@@ -71,6 +69,13 @@ ScenarioLoad loadScenario(const ScenarioOptions& o) {
     return result;
   }
   result.scenario = loaded.runs.front().scenario;
+  // The length of the run replaces whichever of cycles / duration the file
+  // used (the language refuses both at once).
+  if (o.cycles > 0.0) {
+    result.scenario.gait.cycles = o.cycles;
+    result.scenario.simulation.duration_s = 0.0;
+  }
+  if (o.duration_s > 0.0) result.scenario.simulation.duration_s = o.duration_s;
   result.ok = true;
   return result;
 }

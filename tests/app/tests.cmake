@@ -1,0 +1,18 @@
+# Command-line behaviour of `rehabsim` (included by tests/CMakeLists.txt).
+if(TARGET rehabsim)
+  add_test(NAME app_version COMMAND rehabsim --version)
+  set_tests_properties(app_version PROPERTIES PASS_REGULAR_EXPRESSION "^rehabsim [0-9]+\\.[0-9]+\\.[0-9]+")
+  add_test(NAME app_run_help COMMAND rehabsim run --help)
+  set_tests_properties(app_run_help PROPERTIES PASS_REGULAR_EXPRESSION "--controller")
+  # Out-of-range option: usage error, exit 2.
+  add_test(NAME app_run_bad_option COMMAND rehabsim run --frequency 50)
+  set_tests_properties(app_run_bad_option PROPERTIES WILL_FAIL TRUE)
+  # A missing scenario file: a message naming it, exit 1.
+  add_test(NAME app_run_missing_file COMMAND rehabsim run no/such/file.rehab -o ${CMAKE_BINARY_DIR}/app_missing)
+  set_tests_properties(app_run_missing_file PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME app_run_missing_file_message COMMAND sh -c "$<TARGET_FILE:rehabsim> run no/such/file.rehab 2>&1; exit 0")
+  set_tests_properties(app_run_missing_file_message PROPERTIES PASS_REGULAR_EXPRESSION "no/such/file.rehab")
+  # The default scenario end to end, short: prints the metrics table.
+  add_test(NAME app_run_default_short COMMAND rehabsim run --duration 1 -q -o ${CMAKE_BINARY_DIR}/app_run_default)
+  set_tests_properties(app_run_default_short PROPERTIES PASS_REGULAR_EXPRESSION "knee +[0-9]+\\.[0-9]+")
+endif()
