@@ -34,3 +34,9 @@ void OffscreenContext::makeCurrent() {
 void OffscreenContext::finish() { glFinish(); }
 
 }  // namespace rehab::render
+
+// LeakSanitizer (the ASan test build): OSMesa keeps per-process state
+// allocated at the first MakeCurrent, and fontconfig its font cache (cairo
+// text), both until exit by design. Any binary that renders links this file,
+// so the suppression is wherever it is needed.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\nleak:libfontconfig.so\n"; }
