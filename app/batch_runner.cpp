@@ -15,6 +15,7 @@
 #include "app/run_pipeline.h"
 #include "io/run_files.h"
 #include "io/staged_output.h"
+#include "render/run_visuals.h"
 
 namespace rehab::app {
 
@@ -140,10 +141,47 @@ std::string summaryTable(const io::BatchSummary& summary) {
   return text;
 }
 
+namespace {
+
+// The batch report (report.html, plots/metrics_by_condition.*): one entry per
+// completed run, the swept controller apart from the other settings.
+render::BatchVisualsInput batchVisuals(const io::BatchSummary& summary, const std::string& output_folder) {
+  render::BatchVisualsInput in;
+  in.title = "rehabsim batch: " + std::to_string(summary.rows.size()) + " runs";
+  std::string files;
+  for (const io::BatchRow& row : summary.rows) {
+    if (files.find(row.file + "\n") == std::string::npos) files += row.file + "\n";
+    if (!row.ok) continue;
+    render::BatchRunSummary run;
+    run.run_name = row.run_id;
+    for (const auto& [key, value] : row.settings) {
+      if (key == "controller" || key == "controller.kind") {
+        run.controller = value;
+      } else {
+        run.condition += (run.condition.empty() ? "" : ", ") + value;
+      }
+    }
+    // Single files (no sweep): each file is its own condition.
+    if (run.condition.empty() && run.controller.empty()) run.condition = fs::path(row.file).stem().string();
+    run.metrics = row.metrics;
+    const fs::path report = fs::path(row.file).stem() / row.run_id / "report.html";
+    if (fs::exists(fs::path(output_folder) / report)) run.report_link = report.generic_string();
+    in.runs.push_back(run);
+  }
+  in.batch_text = "scenario files:\n" + files;
+  return in;
+}
+
+}  // namespace
+
 void writeSummaryFiles(const io::BatchSummary& summary, const std::string& output_folder, const std::string& stem) {
   io::StagedOutput out(output_folder);
   out.writeText(stem + ".csv", io::batchSummaryCsv(summary));
   out.writeText(stem + ".json", io::batchSummaryJson(summary));
+  const bool whole_batch = summary.shard_count == 0;
+  if (whole_batch && summary.failedCount() < static_cast<int>(summary.rows.size())) {
+    render::writeBatchVisuals(batchVisuals(summary, output_folder), out);
+  }
   out.commit();
 }
 
