@@ -10,9 +10,8 @@ packages=(
   libgtest-dev googletest libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libtbb-dev
   clang libclang-rt-14-dev
-  chromium fonts-dejavu-core
+  chromium fonts-dejavu-core      # the report test opens report.html headless; plot and frame text
 )
-if [ "${REHABSIM_WITH_BROWSER:-0}" = "1" ]; then packages+=(chromium); fi
 
 missing=()
 for p in "${packages[@]}"; do
