@@ -12,6 +12,7 @@
 #include <Simbody.h>
 
 #include "app/paper_protocol.h"
+#include "engine/plant/exo_plant.h"
 #include "engine/plant/leg_parameters.h"
 #include "engine/reference/analytic_reference.h"
 #include "engine/sim/integrator_factory.h"
@@ -34,13 +35,6 @@ void BM_DefaultScenario(benchmark::State& state) {
       simulated_s, benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
 }
 
-SimTK::Body::Rigid rigid(const BodyInertia& b) {
-  const SimTK::Vec3 com(b.com_x_m, b.com_y_m, 0);
-  const double I = b.inertia_about_com_kg_m2;
-  return SimTK::Body::Rigid(
-      SimTK::MassProperties(b.mass_kg, com, SimTK::Inertia(I, I, I).shiftFromMassCenter(com, b.mass_kg)));
-}
-
 void BM_BareSimbodyFloor(benchmark::State& state) {
   using namespace SimTK;
   const Scenario scenario;
@@ -49,8 +43,8 @@ void BM_BareSimbodyFloor(benchmark::State& state) {
   SimbodyMatterSubsystem matter(system);
   GeneralForceSubsystem forces(system);
   Force::Gravity(forces, matter, -YAxis, leg.gravity_m_s2);
-  MobilizedBody::Pin hip(matter.Ground(), Transform(), rigid(leg.thigh), Transform());
-  MobilizedBody::Pin knee(hip, Transform(Vec3(0, -leg.thigh_length_m, 0)), rigid(leg.shank), Transform());
+  MobilizedBody::Pin hip(matter.Ground(), Transform(), rigidBody(leg.thigh), Transform());
+  MobilizedBody::Pin knee(hip, Transform(Vec3(0, -leg.thigh_length_m, 0)), rigidBody(leg.shank), Transform());
   Force::DiscreteForces held(forces, matter);
   system.realizeTopology();
   const double Ts = scenario.simulation.sample_time_s;

@@ -6,18 +6,12 @@ namespace rehab {
 
 using namespace SimTK;
 
-namespace {
-
 Body::Rigid rigidBody(const BodyInertia& b) {
   const Vec3 com(b.com_x_m, b.com_y_m, 0);
-  // Planar motion only needs Izz; Ixx and Iyy are given the same value so the
-  // inertia is physically valid.
   const double I = b.inertia_about_com_kg_m2;
   const Inertia about_com(I, I, I);
   return Body::Rigid(MassProperties(b.mass_kg, com, about_com.shiftFromMassCenter(com, b.mass_kg)));
 }
-
-}  // namespace
 
 ExoPlant::ExoPlant(const Scenario& scenario, const Vec4& initial_pressures_Pa)
     : leg_(legParameters(scenario)), matter_(system_), forces_(system_) {

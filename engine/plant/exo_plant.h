@@ -14,6 +14,10 @@ namespace rehab {
 // Forces: gravity (-Y), the four PAMs with their pressure states
 // (PamPairForceImpl), passive joint damping, the external load on the shank.
 // Built once from a scenario; everything that changes lives in the State.
+// A Simbody rigid body with the given planar inertia (Izz; Ixx and Iyy get
+// the same value so the inertia is physically valid).
+SimTK::Body::Rigid rigidBody(const BodyInertia& body);
+
 class ExoPlant {
  public:
   // initial_pressures_Pa: [P_a,hip, P_p,hip, P_a,knee, P_p,knee].
