@@ -8,27 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/joint_metric_fields.h"
+
 namespace rehab::io {
 
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-// The per-joint metrics of the summary, in column order.
-struct MetricField {
-  const char* name;
-  double JointMetrics::*field;
-};
-
-const MetricField kMetricFields[] = {
-    {"rmse_deg", &JointMetrics::rmse_deg},
-    {"ise_deg2_s", &JointMetrics::ise_deg2_s},
-    {"iae_deg_s", &JointMetrics::iae_deg_s},
-    {"max_abs_error_deg", &JointMetrics::max_abs_error_deg},
-    {"settling_time_s", &JointMetrics::settling_time_s},
-    {"chattering_kPa_per_s", &JointMetrics::chattering_kPa_per_s},
-    {"worst_torque_fraction", &JointMetrics::worst_torque_fraction},
-};
 
 // Shortest text that reads back to the same double (the JSON writer's
 // form), so CSV cells agree with summary.json digit for digit.
@@ -68,7 +54,7 @@ Json metricsObject(const RunMetrics& m) {
   j["settling_band_deg"] = jsonNumber(m.settling_band_deg);
   for (Joint joint : kJoints) {
     Json o;
-    for (const MetricField& f : kMetricFields) o[f.name] = jsonNumber(m.joint[joint].*f.field);
+    for (const JointMetricField& f : kJointMetricFields) o[f.name] = jsonNumber(m.joint[joint].*f.field);
     j["joints"][name(joint)] = o;
   }
   return j;
@@ -81,7 +67,7 @@ RunMetrics readMetricsObject(const nlohmann::json& j) {
   m.settling_band_deg = readNumber(j.at("settling_band_deg"));
   for (Joint joint : kJoints) {
     const auto& o = j.at("joints").at(name(joint));
-    for (const MetricField& f : kMetricFields) m.joint[joint].*f.field = readNumber(o.at(f.name));
+    for (const JointMetricField& f : kJointMetricFields) m.joint[joint].*f.field = readNumber(o.at(f.name));
   }
   return m;
 }
@@ -97,14 +83,14 @@ int BatchSummary::failedCount() const {
 std::string batchSummaryCsv(const BatchSummary& summary) {
   std::string out = "index,file,run_id,settings,status,reason";
   for (Joint joint : kJoints) {
-    for (const MetricField& f : kMetricFields) out += std::string(",") + name(joint) + "_" + f.name;
+    for (const JointMetricField& f : kJointMetricFields) out += std::string(",") + name(joint) + "_" + f.name;
   }
   out += "\n";
   for (const BatchRow& row : summary.rows) {
     out += std::to_string(row.index) + "," + csvField(row.file) + "," + csvField(row.run_id) + "," +
            csvField(settingsText(row.settings)) + "," + (row.ok ? "ok" : "failed") + "," + csvField(row.reason);
     for (Joint joint : kJoints) {
-      for (const MetricField& f : kMetricFields) out += "," + (row.ok ? number(row.metrics.joint[joint].*f.field) : "");
+      for (const JointMetricField& f : kJointMetricFields) out += "," + (row.ok ? number(row.metrics.joint[joint].*f.field) : "");
     }
     out += "\n";
   }

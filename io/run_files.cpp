@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/model/units.h"
+#include "io/joint_metric_fields.h"
 
 namespace rehab::io {
 
@@ -109,15 +110,8 @@ std::string metricsJson(const RunMetrics& m, const std::string& scenario_name) {
   j["window_end_s"] = m.window_end_s;
   j["settling_band_deg"] = m.settling_band_deg;
   for (Joint jt : kJoints) {
-    const JointMetrics& x = m.joint[jt];
     nlohmann::ordered_json o;
-    o["rmse_deg"] = x.rmse_deg;
-    o["ise_deg2_s"] = x.ise_deg2_s;
-    o["iae_deg_s"] = x.iae_deg_s;
-    o["max_abs_error_deg"] = x.max_abs_error_deg;
-    o["settling_time_s"] = x.settling_time_s;
-    o["chattering_kPa_per_s"] = x.chattering_kPa_per_s;
-    o["worst_torque_fraction"] = x.worst_torque_fraction;
+    for (const JointMetricField& f : kJointMetricFields) o[f.name] = m.joint[jt].*f.field;
     j["joints"][name(jt)] = o;
   }
   return j.dump(2) + "\n";
@@ -194,14 +188,7 @@ RunMetrics readMetricsJson(const std::filesystem::path& file) {
     m.settling_band_deg = j.at("settling_band_deg").get<double>();
     for (Joint jt : kJoints) {
       const auto& o = j.at("joints").at(name(jt));
-      JointMetrics& x = m.joint[jt];
-      x.rmse_deg = o.at("rmse_deg").get<double>();
-      x.ise_deg2_s = o.at("ise_deg2_s").get<double>();
-      x.iae_deg_s = o.at("iae_deg_s").get<double>();
-      x.max_abs_error_deg = o.at("max_abs_error_deg").get<double>();
-      x.settling_time_s = o.at("settling_time_s").get<double>();
-      x.chattering_kPa_per_s = o.at("chattering_kPa_per_s").get<double>();
-      x.worst_torque_fraction = o.at("worst_torque_fraction").get<double>();
+      for (const JointMetricField& f : kJointMetricFields) m.joint[jt].*f.field = o.at(f.name).get<double>();
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file.string() + ": " + e.what());
