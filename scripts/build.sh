@@ -6,8 +6,14 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 build_dir="${1:-$root/build}"
 shift || true
 jobs="${REHABSIM_JOBS:-$(nproc)}"
+# ccache, when installed, makes rebuilds of unchanged sources (a second
+# build folder, a fresh clone) nearly free; it is optional.
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
 if [ ! -f "$build_dir/CMakeCache.txt" ]; then
-  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+  cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@" >/dev/null
 else
   cmake "$build_dir" "$@" >/dev/null
 fi
