@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "dsl/embedded_default.h"
+#include "dsl/embedded_scenarios.h"
 #include "dsl/load_scenario.h"
 
 namespace rehab::app {

@@ -2,18 +2,26 @@
 # Links rehabsim_model only: no Simbody here.
 file(GLOB_RECURSE DSL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 
-# scenarios/default.rehab is built into the program as a C++ raw string;
-# configure_file re-runs whenever the scenario changes.
-set(REHABSIM_DEFAULT_SCENARIO_FILE ${REHABSIM_ROOT}/scenarios/default.rehab)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${REHABSIM_DEFAULT_SCENARIO_FILE})
-file(READ ${REHABSIM_DEFAULT_SCENARIO_FILE} REHABSIM_DEFAULT_SCENARIO)
-string(FIND "${REHABSIM_DEFAULT_SCENARIO}" ")rehab_default\"" REHABSIM_DEFAULT_DELIMITER)
-if(NOT REHABSIM_DEFAULT_DELIMITER EQUAL -1)
-  message(FATAL_ERROR "scenarios/default.rehab must not contain the raw-string delimiter )rehab_default\"")
-endif()
-set(REHABSIM_EMBEDDED_DEFAULT_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_default.cpp)
-configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_default.cpp.in ${REHABSIM_EMBEDDED_DEFAULT_CPP} @ONLY)
+# Scenario files built into the program as C++ raw strings
+# (dsl/embedded_scenarios.h); configure_file re-runs whenever one changes.
+set(REHABSIM_EMBEDDED_SOURCES)
+function(rehabsim_embed_scenario function_name scenario_file)
+  set(path ${REHABSIM_ROOT}/scenarios/${scenario_file})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${path})
+  file(READ ${path} REHABSIM_EMBED_TEXT)
+  string(FIND "${REHABSIM_EMBED_TEXT}" ")rehab_embedded\"" delimiter)
+  if(NOT delimiter EQUAL -1)
+    message(FATAL_ERROR "scenarios/${scenario_file} must not contain the raw-string delimiter )rehab_embedded\"")
+  endif()
+  set(REHABSIM_EMBED_FILE ${scenario_file})
+  set(REHABSIM_EMBED_FUNCTION ${function_name})
+  set(generated ${CMAKE_CURRENT_BINARY_DIR}/generated/${function_name}.cpp)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_scenario.cpp.in ${generated} @ONLY)
+  set(REHABSIM_EMBEDDED_SOURCES ${REHABSIM_EMBEDDED_SOURCES} ${generated} PARENT_SCOPE)
+endfunction()
+rehabsim_embed_scenario(embeddedDefaultScenario default.rehab)
+rehabsim_embed_scenario(embeddedPaperScenario paper.rehab)
 
-add_library(rehabsim_dsl STATIC ${DSL_SOURCES} ${REHABSIM_EMBEDDED_DEFAULT_CPP})
+add_library(rehabsim_dsl STATIC ${DSL_SOURCES} ${REHABSIM_EMBEDDED_SOURCES})
 target_include_directories(rehabsim_dsl PUBLIC ${REHABSIM_ROOT})
 target_link_libraries(rehabsim_dsl PUBLIC rehabsim_model)

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "app/cmd_check.h"
-#include "dsl/embedded_default.h"
+#include "dsl/embedded_scenarios.h"
 #include "dsl/keys.h"
 #include "io/gait_loader.h"
 #include "test_support.h"
@@ -29,7 +29,7 @@ std::vector<std::filesystem::path> scenarioFiles() {
 
 TEST(Scenarios, EveryFileChecksWithoutErrors) {
   const auto files = scenarioFiles();
-  EXPECT_GE(files.size(), 15u);
+  EXPECT_GE(files.size(), 10u);  // default, paper and the examples
   for (const auto& file : files) {
     const LoadResult r = loadScenarioFile(file);
     EXPECT_TRUE(r.ok()) << file << "\n" << r.formattedDiagnostics();
@@ -41,7 +41,7 @@ TEST(Scenarios, EveryFileChecksWithoutErrors) {
 TEST(Scenarios, CheckCommandSummarisesEachFile) {
   std::ostringstream out, err;
   const std::string paper = (sourceDir() / "scenarios/paper.rehab").string();
-  const std::string single = (sourceDir() / "scenarios/paper/bsmc_0.2hz_noload.rehab").string();
+  const std::string single = (sourceDir() / "scenarios/default.rehab").string();
   EXPECT_EQ(app::checkScenarioFiles({paper, single}, {}, out, err), 0);
   EXPECT_EQ(out.str(), paper + ": OK, 8 runs, 1 warning\n" + single + ": OK, 1 run\n");
   // The warning of the paper: its ramp exceeds a 70 kg subject's rated load.
@@ -53,9 +53,11 @@ TEST(Scenarios, CheckCommandSummarisesEachFile) {
   EXPECT_NE(err2.str().find(single + ": 1 error\n"), std::string::npos);
 }
 
-TEST(Scenarios, PaperFilesUseTableOneGains) {
-  const LoadResult bsmc = loadScenarioFile(sourceDir() / "scenarios/paper/bsmc_0.5hz_load.rehab");
-  ASSERT_EQ(bsmc.runs.size(), 1u);
+TEST(Scenarios, PaperFileUsesTableOneGains) {
+  LoadOptions options;
+  options.overrides = {"gait.frequency=0.5Hz", "load=0 N -> 75.44 N over 15 s", "controller=bsmc"};
+  const LoadResult bsmc = loadScenarioFile(sourceDir() / "scenarios/paper.rehab", options);
+  ASSERT_EQ(bsmc.runs.size(), 1u) << bsmc.formattedDiagnostics();
   const Scenario& s = bsmc.runs[0].scenario;
   EXPECT_EQ(s.controller.kind, ControllerKind::Bsmc);
   for (Joint j : kJoints) {
