@@ -56,7 +56,7 @@ BatchFiles findBatchFiles(const std::vector<std::string>& paths) {
   }
   std::map<std::string, std::string> by_stem;
   for (const std::string& file : result.files) {
-    const std::string stem = fs::path(file).stem().string();
+    const std::string stem = sourceStem(file);
     const auto [it, inserted] = by_stem.emplace(stem, file);
     if (!inserted) {
       result.error = file + " and " + it->second + " share the name '" + stem +
@@ -68,20 +68,30 @@ BatchFiles findBatchFiles(const std::vector<std::string>& paths) {
   return result;
 }
 
-BatchPlan planBatch(const std::vector<std::string>& files, const std::vector<std::string>& overrides) {
+std::string sourceStem(const std::string& name) {
+  const std::string prefix = "<built-in ";
+  std::string file = name;
+  if (file.rfind(prefix, 0) == 0 && !file.empty() && file.back() == '>') {
+    file = file.substr(prefix.size(), file.size() - prefix.size() - 1);
+  }
+  return fs::path(file).stem().string();
+}
+
+BatchPlan planBatch(const std::vector<BatchSource>& sources, const std::vector<std::string>& overrides) {
   BatchPlan plan;
   dsl::LoadOptions options;
   options.overrides = overrides;
-  for (const std::string& file : files) {
-    const dsl::LoadResult loaded = dsl::loadScenarioFile(file, options);
+  for (const BatchSource& source : sources) {
+    const dsl::LoadResult loaded = source.text ? dsl::loadScenarioText(*source.text, source.name, ".", options)
+                                               : dsl::loadScenarioFile(source.name, options);
     plan.diagnostics += loaded.formattedDiagnostics();
     const std::string file_error =
         loaded.ok() ? std::string()
                     : "invalid scenario file (" + errorCount(loaded.diagnostics.errorCount()) +
                           "; first: " + firstError(loaded.diagnostics) + ")";
     PlannedRun base;
-    base.file = file;
-    base.stem = fs::path(file).stem().string();
+    base.file = source.name;
+    base.stem = sourceStem(source.name);
     if (loaded.runs.empty()) {
       base.index = plan.runs.size();
       base.invalid_reason = file_error.empty() ? "the file expands to no run" : file_error;

@@ -20,11 +20,23 @@ struct BatchFiles {
 };
 BatchFiles findBatchFiles(const std::vector<std::string>& paths);
 
+// One scenario text of a batch: a file on disk, or a text built into the
+// program (the paper's experiment, dsl/embedded_scenarios.h).
+struct BatchSource {
+  std::string name;  // the file as given, or the built-in's name: diagnostics and the summary's "file"
+  std::optional<std::string> text;  // built in: the text (relative paths start at "."); absent: read `name`
+};
+
+// The stem of a source's name, under which its runs are written
+// (OUT/<stem>/<run id>/): the file name without its extension, also for a
+// built-in "<built-in paper.rehab>" ("paper").
+std::string sourceStem(const std::string& name);
+
 // One run of the batch, before it runs.
 struct PlannedRun {
   std::size_t index = 0;  // in the whole batch: file order, then the file's run order
-  std::string file;
-  std::string stem;       // the file name without extension: OUT/<stem>/<run_id>/
+  std::string file;       // BatchSource::name
+  std::string stem;       // sourceStem(file): OUT/<stem>/<run_id>/
   std::string run_id;     // empty when the file has errors and expands to no run
   std::vector<std::pair<std::string, std::string>> settings;
   std::optional<Scenario> scenario;  // absent: the run is invalid, see invalid_reason
@@ -36,10 +48,10 @@ struct BatchPlan {
   std::string diagnostics;  // every file's diagnostics, formatted, in file order
 };
 
-// Loads and expands every file (sweeps, protocols, --set overrides). A file
-// with errors still contributes its runs (or one run when it expands to
-// none), each invalid with the first error as its reason.
-BatchPlan planBatch(const std::vector<std::string>& files, const std::vector<std::string>& overrides);
+// Loads and expands every source (sweeps, protocols, --set overrides). A
+// source with errors still contributes its runs (or one run when it expands
+// to none), each invalid with the first error as its reason.
+BatchPlan planBatch(const std::vector<BatchSource>& sources, const std::vector<std::string>& overrides);
 
 // The runs of shard K of N (1-based K): every run whose batch index is
 // K-1 modulo N, so the N shards split any batch evenly and disjointly.

@@ -23,10 +23,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kMaxExitCount = 125;  // exit codes above are the shell's (126, 127, signals)
-
 std::string runName(const io::BatchRow& row) {
-  return row.run_id.empty() ? row.file : fs::path(row.file).stem().string() + "/" + row.run_id;
+  return row.run_id.empty() ? row.file : sourceStem(row.file) + "/" + row.run_id;
+}
+
+std::vector<NamedMetrics> namedRows(const io::BatchSummary& summary) {
+  std::vector<NamedMetrics> table;
+  for (const io::BatchRow& row : summary.rows) table.push_back({runName(row), row.ok, row.reason, row.metrics});
+  return table;
 }
 
 io::BatchRow rowOf(const PlannedRun& run) {
@@ -125,13 +129,11 @@ std::string summaryFileStem(int shard_index, int shard_count) {
   return "summary.shard-" + std::to_string(shard_index) + "-of-" + std::to_string(shard_count);
 }
 
-int failedRunsExitCode(int failed) { return std::min(failed, kMaxExitCount); }
+int failedRunsExitCode(int failed) { return failed > 0 ? kExitFailure : kExitOk; }
 
-std::string summaryTable(const io::BatchSummary& summary) {
-  std::vector<NamedMetrics> table;
-  for (const io::BatchRow& row : summary.rows) table.push_back({runName(row), row.ok, row.reason, row.metrics});
+std::string summaryCountLine(const io::BatchSummary& summary) {
   const int failed = summary.failedCount();
-  std::string text = metricsTable(table);
+  std::string text;
   if (summary.shard_count > 0) {
     text += "shard " + std::to_string(summary.shard_index) + "/" + std::to_string(summary.shard_count) + " of " +
             std::to_string(summary.total_runs) + " runs: ";
@@ -139,6 +141,10 @@ std::string summaryTable(const io::BatchSummary& summary) {
   text += std::to_string(summary.rows.size()) + " runs, " + std::to_string(summary.rows.size() - failed) +
           " ok, " + std::to_string(failed) + " failed\n";
   return text;
+}
+
+std::string summaryTable(const io::BatchSummary& summary) {
+  return metricsTable(namedRows(summary)) + summaryCountLine(summary);
 }
 
 namespace {
@@ -162,9 +168,9 @@ render::BatchVisualsInput batchVisuals(const io::BatchSummary& summary, const st
       }
     }
     // Single files (no sweep): each file is its own condition.
-    if (run.condition.empty() && run.controller.empty()) run.condition = fs::path(row.file).stem().string();
+    if (run.condition.empty() && run.controller.empty()) run.condition = sourceStem(row.file);
     run.metrics = row.metrics;
-    const fs::path report = fs::path(row.file).stem() / row.run_id / "report.html";
+    const fs::path report = fs::path(sourceStem(row.file)) / row.run_id / "report.html";
     if (fs::exists(fs::path(output_folder) / report)) run.report_link = report.generic_string();
     in.runs.push_back(run);
   }
@@ -199,7 +205,20 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err) 
     err << "rehabsim batch: " << files.error << "\n";
     return kExitUsage;
   }
-  const BatchPlan plan = planBatch(files.files, options.overrides);
+  std::vector<BatchSource> sources;
+  for (const std::string& file : files.files) sources.push_back({file, std::nullopt});
+  const io::BatchSummary summary = executeBatch(sources, options, err);
+  const std::string stem = summaryFileStem(options.shard_index, options.shard_count);
+  out << metricsTable(namedRows(summary));
+  out << "summary: " << (fs::path(options.output) / (stem + ".csv")).generic_string() << ", " << stem << ".json\n";
+  // Last, so that a log's tail says whether the batch went through.
+  out << summaryCountLine(summary);
+  return failedRunsExitCode(summary.failedCount());
+}
+
+io::BatchSummary executeBatch(const std::vector<BatchSource>& sources, const BatchOptions& options,
+                              std::ostream& err) {
+  const BatchPlan plan = planBatch(sources, options.overrides);
   err << plan.diagnostics;
 
   std::vector<const PlannedRun*> mine;
@@ -235,11 +254,8 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err) 
   summary.shard_index = options.shard_index;
   summary.shard_count = options.shard_count;
   summary.rows = std::move(rows);
-  const std::string stem = summaryFileStem(options.shard_index, options.shard_count);
-  writeSummaryFiles(summary, options.output, stem);
-  out << summaryTable(summary);
-  out << "summary: " << (fs::path(options.output) / (stem + ".csv")).generic_string() << ", " << stem << ".json\n";
-  return failedRunsExitCode(summary.failedCount());
+  writeSummaryFiles(summary, options.output, summaryFileStem(options.shard_index, options.shard_count));
+  return summary;
 }
 
 }  // namespace rehab::app

@@ -16,7 +16,7 @@ void addBatchCommand(CLI::App& root, Action& action) {
   CLI::App* sub = root.add_subcommand(
       "batch",
       "Run every run of scenario files (sweeps, protocols) in parallel; write OUT/<file>/<run>/ and "
-      "OUT/summary.csv, summary.json. Exit code: number of failed runs (at most 125), 2 for a usage error");
+      "OUT/summary.csv, summary.json. Exit code: 0 all runs ok, 1 some runs failed, 2 a usage error");
   sub->add_option("inputs", options->inputs, "Scenario files, or folders of them (their *.rehab, sorted)")
       ->required();
   sub->add_option("-j,--jobs", options->jobs, "Runs at once (default: all cores)")->check(CLI::PositiveNumber);

@@ -1,6 +1,7 @@
-// Batch runner throughput: the paper's 8-run sweep (scenarios/paper.rehab,
-// 3 gait cycles per run as the file has it) at -j 1 and -j 2, writing every
-// run folder and the summary. Target: -j 2 takes at most 0.6x the -j 1 wall
+// Batch runner throughput: the paper's 8-run sweep (the built-in
+// scenarios/paper.rehab, 3 gait cycles per run as the file has it) at -j 1
+// and -j 2, writing every run folder and the summary, as `rehabsim protocol
+// paper` does. Target: -j 2 takes at most 0.6x the -j 1 wall
 // time on a 2-core machine.
 #include <filesystem>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "app/batch_runner.h"
+#include "app/paper_protocol.h"
 
 namespace {
 
@@ -18,14 +20,13 @@ namespace fs = std::filesystem;
 void BM_PaperSweepEightRuns(benchmark::State& state) {
   const fs::path output = fs::temp_directory_path() / ("rehabsim_batch_bench_" + std::to_string(getpid()));
   rehab::app::BatchOptions options;
-  options.inputs = {std::string(REHABSIM_SOURCE_DIR) + "/scenarios/paper.rehab"};
   options.output = output.string();
   options.jobs = static_cast<int>(state.range(0));
   for (auto _ : state) {
     fs::remove_all(output);
-    std::ostringstream out, err;
-    const int code = rehab::app::runBatch(options, out, err);
-    if (code != 0) state.SkipWithError(("batch failed: " + err.str()).c_str());
+    std::ostringstream err;
+    const rehab::io::BatchSummary summary = rehab::app::executeBatch({rehab::app::paperProtocolSource()}, options, err);
+    if (summary.failedCount() != 0) state.SkipWithError(("batch failed: " + err.str()).c_str());
   }
   fs::remove_all(output);
   state.counters["runs"] = 8;

@@ -5,13 +5,16 @@
 //  - BM_BareSimbodyFloor: the same two bodies, gravity, same integrator and
 //    settings, stepped every Ts with a held joint torque (Force::DiscreteForces)
 //    and nothing else: the floor the engine's cost is compared with.
-//  - BM_PaperProtocol: the 8 paper conditions, one after the other.
+//  - BM_PaperProtocol: the 8 paper conditions (the built-in
+//    scenarios/paper.rehab, as `rehabsim protocol paper` runs it), one
+//    after the other.
 // Run: build/bench/engine_bench --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <Simbody.h>
 
-#include "app/paper_protocol.h"
+#include "dsl/embedded_scenarios.h"
+#include "dsl/load_scenario.h"
 #include "engine/plant/exo_plant.h"
 #include "engine/plant/leg_parameters.h"
 #include "engine/reference/analytic_reference.h"
@@ -73,7 +76,10 @@ void BM_BareSimbodyFloor(benchmark::State& state) {
 }
 
 void BM_PaperProtocol(benchmark::State& state) {
-  const std::vector<Scenario> runs = app::paperConditions();
+  const dsl::LoadResult paper = dsl::loadScenarioText(dsl::embeddedPaperScenario(), dsl::kEmbeddedPaperName);
+  std::vector<Scenario> runs;
+  for (const dsl::ScenarioRun& run : paper.runs) runs.push_back(run.scenario);
+  if (!paper.ok() || runs.size() != 8) state.SkipWithError("the built-in paper.rehab does not give 8 runs");
   for (auto _ : state) {
     for (const Scenario& s : runs) {
       const AnalyticReference reference(s.gait);

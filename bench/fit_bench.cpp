@@ -1,24 +1,32 @@
 // Reference fits of the paper's four plant conditions (0.2 / 0.5 Hz, no load or
-// a load ramped to 75.44 N at the ankle; bench set-up, default exoskeleton): 2
-// joints, 8 harmonics, 200 collocation points. Target: under 50 ms.
+// a load ramped to 75.44 N at the ankle; bench set-up, default exoskeleton),
+// taken from the built-in scenarios/paper.rehab (its BSMC runs; the fit does
+// not depend on the controller): 2 joints, 8 harmonics, 200 collocation
+// points. Target: under 50 ms.
 #include <benchmark/benchmark.h>
 
+#include <stdexcept>
 #include <string>
 
+#include "dsl/embedded_scenarios.h"
+#include "dsl/load_scenario.h"
 #include "engine/reference/fit_reference.h"
 #include "io/gait_loader.h"
 
 namespace {
 
+// The paper's run at this frequency and load, with BSMC.
 rehab::Scenario paperScenario(double frequency_Hz, bool loaded) {
-  rehab::Scenario s;
-  s.gait.frequency_Hz = frequency_Hz;
-  if (loaded) {
-    s.load.kind = rehab::LoadKind::Ramp;
-    s.load.ramp_to_N = 75.44;
-    s.load.ramp_duration_s = s.duration_s();
+  const rehab::dsl::LoadResult paper =
+      rehab::dsl::loadScenarioText(rehab::dsl::embeddedPaperScenario(), rehab::dsl::kEmbeddedPaperName);
+  for (const rehab::dsl::ScenarioRun& run : paper.runs) {
+    const rehab::Scenario& s = run.scenario;
+    if (s.gait.frequency_Hz == frequency_Hz && (s.load.kind != rehab::LoadKind::None) == loaded &&
+        s.controller.kind == rehab::ControllerKind::Bsmc) {
+      return s;
+    }
   }
-  return s;
+  throw std::logic_error("the built-in paper.rehab has no such condition");
 }
 
 void fitOnce(benchmark::State& state, double frequency_Hz, bool loaded) {

@@ -20,8 +20,9 @@
 #   REHABSIM_BATCH_OPTIONS    extra batch options, split on spaces
 #                             (e.g. "--resume --set simulation.duration=5s")
 #   SLURM_CPUS_PER_TASK       worker threads per task (-j); default: all cores
-# Exit code: rehabsim batch's (0: all runs of the shard ok; the number of
-# failed runs, at most 125; 2: a usage error).
+# Exit code: rehabsim batch's (0: all runs of the shard ok; 1: some of its
+# runs failed, their count is in the summary and on the log's last line;
+# 2: a usage error).
 #
 # Example resources; change them to fit the sweep and the cluster.
 #SBATCH --job-name=rehabsim-batch

@@ -2,6 +2,7 @@
 // --resume, usage errors.
 #include <algorithm>
 
+#include "app/commands.h"
 #include "batch_fixture.h"
 #include "io/run_files.h"
 
@@ -47,7 +48,8 @@ TEST(Batch, AFailingRunIsReportedAndTheOthersComplete) {
   // Reported on the terminal and in the table.
   EXPECT_NE(run.err.find("FAILED: "), std::string::npos) << run.err;
   EXPECT_NE(run.out.find("FAILED: the "), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("3 runs, 2 ok, 1 failed"), std::string::npos) << run.out;
+  // The count is the last line printed.
+  EXPECT_EQ(run.out.substr(run.out.rfind('\n', run.out.size() - 2) + 1), "3 runs, 2 ok, 1 failed\n") << run.out;
   const std::string csv = readText(out / "summary.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);
   EXPECT_NE(csv.find(",failed,"), std::string::npos);
@@ -60,7 +62,7 @@ TEST(Batch, DivergingRunsFailWithTheirReasonAndLeaveNoMetrics) {
   // Every run: a 40 ms sample time makes the loop unstable; --set reaches all runs.
   options.overrides = {"simulation.sample_time=40ms", "simulation.duration=5s"};
   const BatchRun run = runBatchOf(options);
-  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_EQ(run.exit_code, 1) << run.err;  // 1 however many runs failed
   const io::BatchSummary summary = io::readBatchSummaryJson(out / "summary.json");
   ASSERT_EQ(summary.rows.size(), 3u);
   for (const io::BatchRow& row : summary.rows) {
@@ -147,7 +149,7 @@ TEST(Batch, AFileWithErrorsPrintsItsDiagnosticsAndCountsAsFailed) {
   // A folder stands for its *.rehab files.
   const BatchRun run =
       runBatchOf(optionsFor({dataFile("broken"), dataFile("load_sweep.rehab")}, out, 2));
-  EXPECT_EQ(run.exit_code, 2);  // the broken file's run and the impossible load
+  EXPECT_EQ(run.exit_code, 1);  // two failed runs: the broken file's run and the impossible load
   EXPECT_NE(run.err.find("broken.rehab:3:10: error: "), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("did you mean 'frequency'?"), std::string::npos) << run.err;
   const io::BatchSummary summary = io::readBatchSummaryJson(out / "summary.json");
@@ -177,11 +179,12 @@ TEST(Batch, UsageErrorsExitWithTwoAndWriteNothing) {
   fs::remove_all(empty);
 }
 
-TEST(Batch, ExitCodeCountsFailedRunsUpTo125) {
-  EXPECT_EQ(failedRunsExitCode(0), 0);
-  EXPECT_EQ(failedRunsExitCode(3), 3);
-  EXPECT_EQ(failedRunsExitCode(125), 125);
-  EXPECT_EQ(failedRunsExitCode(4000), 125);
+// As for every command: 0 all ok, 1 some runs failed (2: usage, above).
+TEST(Batch, ExitCodeIsOneWhenAnyRunFailed) {
+  EXPECT_EQ(failedRunsExitCode(0), kExitOk);
+  EXPECT_EQ(failedRunsExitCode(1), kExitFailure);
+  EXPECT_EQ(failedRunsExitCode(3), kExitFailure);
+  EXPECT_EQ(failedRunsExitCode(4000), kExitFailure);
 }
 
 TEST(Batch, ShardOptionIsParsedStrictly) {

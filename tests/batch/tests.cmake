@@ -8,15 +8,16 @@ if(TARGET rehabsim)
                    ${CMAKE_CURRENT_BINARY_DIR}/batch_slurm_array_work)
   set_tests_properties(batch_slurm_array_script PROPERTIES TIMEOUT 300)
 
-  # The command line itself: the exit code is the number of failed runs.
+  # The command line itself: exit code 1 when some runs failed (here 1 of 3).
   add_test(NAME batch_exit_code_counts_failures
            COMMAND bash -c "$<TARGET_FILE:rehabsim> batch tests/batch/data/load_sweep.rehab -j 2 -o \"$1\" > /dev/null 2>&1; test $? = 1"
                    batch_exit_code ${CMAKE_CURRENT_BINARY_DIR}/batch_exit_code_work
            WORKING_DIRECTORY ${REHABSIM_ROOT})
   # One value per --set: the file after it is a scenario file, and the
-  # override reaches the run (40 ms diverges: 3 failed runs).
+  # override reaches the run (40 ms diverges: 3 failed runs, still exit code
+  # 1, and the count is the last line printed).
   add_test(NAME batch_files_may_follow_set
-           COMMAND bash -c "$<TARGET_FILE:rehabsim> batch --set simulation.sample_time=40ms tests/batch/data/load_sweep.rehab -o \"$1\" > /dev/null 2>&1; test $? = 3"
+           COMMAND bash -c "$<TARGET_FILE:rehabsim> batch --set simulation.sample_time=40ms tests/batch/data/load_sweep.rehab -o \"$1\" > \"$1.out\" 2>&1; code=$?; tail -n 1 \"$1.out\" | grep -qx '3 runs, 0 ok, 3 failed' && test $code = 1"
                    batch_files_after_set ${CMAKE_CURRENT_BINARY_DIR}/batch_files_after_set_work
            WORKING_DIRECTORY ${REHABSIM_ROOT})
   add_test(NAME batch_bad_shard_is_a_usage_error

@@ -38,60 +38,6 @@ TEST(Expansion, PaperFileGivesEightRunsInOrder) {
   EXPECT_EQ(ids.size(), 8u);
 }
 
-void expectSameSettings(const Scenario& a, const Scenario& b, const std::string& what) {
-  SCOPED_TRACE(what);
-  EXPECT_EQ(a.subject.mass_kg, b.subject.mass_kg);
-  EXPECT_EQ(a.subject.height_m, b.subject.height_m);
-  EXPECT_EQ(a.exoskeleton.setup, b.exoskeleton.setup);
-  EXPECT_EQ(a.gait.profile, b.gait.profile);
-  EXPECT_EQ(a.gait.frequency_Hz, b.gait.frequency_Hz);
-  EXPECT_EQ(a.gait.cycles, b.gait.cycles);
-  for (Joint j : kJoints) {
-    EXPECT_EQ(a.gait.range[j].min_rad, b.gait.range[j].min_rad);
-    EXPECT_EQ(a.gait.range[j].max_rad, b.gait.range[j].max_rad);
-    const ControllerGains& ga = a.controller.gains[j];
-    const ControllerGains& gb = b.controller.gains[j];
-    EXPECT_EQ(ga.rho, gb.rho);
-    EXPECT_EQ(ga.alpha, gb.alpha);
-    if (a.controller.kind == ControllerKind::Bsmc) {
-      EXPECT_EQ(ga.beta, gb.beta);
-      EXPECT_EQ(ga.gamma, gb.gamma);
-    }
-  }
-  EXPECT_EQ(a.load.kind, b.load.kind);
-  EXPECT_EQ(a.load.peak_N(), b.load.peak_N());
-  EXPECT_EQ(a.load.ramp_duration_s, b.load.ramp_duration_s);
-  EXPECT_EQ(a.load.distance_from_knee_m, b.load.distance_from_knee_m);
-  EXPECT_EQ(a.controller.kind, b.controller.kind);
-  EXPECT_EQ(a.simulation.sample_time_s, b.simulation.sample_time_s);
-  EXPECT_EQ(a.duration_s(), b.duration_s());
-}
-
-// scenarios/paper/ holds the 8 single files paper.rehab expands to.
-TEST(Expansion, PaperSweepEqualsTheEightSingleFiles) {
-  const LoadResult sweep = loadScenarioFile(sourceDir() / "scenarios/paper.rehab");
-  ASSERT_EQ(sweep.runs.size(), 8u);
-  int matched = 0;
-  for (const char* controller : {"bsmc", "smc"}) {
-    for (const char* frequency : {"0.2", "0.5"}) {
-      for (const char* load : {"noload", "load"}) {
-        const std::string file = std::string(controller) + "_" + frequency + "hz_" + load + ".rehab";
-        const LoadResult single = loadScenarioFile(sourceDir() / "scenarios/paper" / file);
-        ASSERT_TRUE(single.ok()) << single.formattedDiagnostics();
-        ASSERT_EQ(single.runs.size(), 1u);
-        const std::string id = std::string("paper_frequency-") + frequency + "hz_load-" +
-                               (std::string(load) == "load" ? "ramp" : "none") + "_controller-" + controller;
-        for (const ScenarioRun& run : sweep.runs) {
-          if (run.id != id) continue;
-          expectSameSettings(run.scenario, single.runs[0].scenario, file);
-          ++matched;
-        }
-      }
-    }
-  }
-  EXPECT_EQ(matched, 8);
-}
-
 TEST(Expansion, ProtocolSessionsTimesSweeps) {
   const LoadResult r = loadText(R"(
     scenario "plan" { load = none }
