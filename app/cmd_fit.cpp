@@ -1,17 +1,19 @@
-// `rehabsim fit [SCENARIO]`: the reference stage alone. Maps the scenario's
-// gait profile onto the subject, fits the periodic reference with Ipopt under
-// the range, velocity, acceleration and torque limits, and prints the fit
-// summary with the torque margin. With --output, writes reference.csv.
+// `rehabsim fit [SCENARIO]`: the reference stage alone (app/reference_stage.h,
+// the same stage `run` and `batch` use). Maps the scenario's gait profile
+// onto the subject, fits the periodic reference with Ipopt under the range,
+// velocity, acceleration and torque limits, and prints the fit summary with
+// the torque margin. With --output, writes reference.csv and
+// fit_summary.json, as a run folder holds them.
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "app/commands.h"
+#include "app/reference_stage.h"
 #include "app/scenario_options.h"
-#include "engine/reference/fit_reference.h"
 #include "io/gait_loader.h"
-#include "io/reference_csv.h"
 #include "io/staged_output.h"
 
 namespace rehab::app {
@@ -22,20 +24,24 @@ struct FitOptions {
   ScenarioOptions scenario;
   std::string profile;      // --profile NAME: a built-in gait profile
   std::string feasibility;  // --feasibility strict|relax
-  std::string output;       // folder for reference.csv; empty: none
+  std::string output;       // folder for reference.csv and fit_summary.json; empty: none
 };
 
-void printSummary(const Scenario& s, const FitResult& fit) {
+void printSummary(const Scenario& s, const ReferenceStage& stage) {
   std::printf("scenario: %s\n", s.name.c_str());
   std::printf("gait: %s at %.3g Hz (period %.3g s), load peak %.2f N\n", s.gait.profile.c_str(), s.gait.frequency_Hz,
               s.gait.period_s(), s.load.peak_N());
-  std::printf("fit: %s\n", fit.feasible ? "feasible" : "INFEASIBLE");
-  size_t width = 0;
-  const std::vector<SummaryRow> rows = fitSummaryRows(fit.summary);
-  for (const SummaryRow& row : rows) width = std::max(width, row.label.size());
-  for (const SummaryRow& row : rows) {
+  if (stage.fitted) {
+    std::printf("fit: %s\n", stage.ok ? "feasible" : "INFEASIBLE");
+  } else if (stage.ok) {
+    std::printf("fit: none (reference { source = analytic })\n");
+  }
+  std::size_t width = 0;
+  for (const io::SummaryRow& row : stage.summary) width = std::max(width, row.label.size());
+  for (const io::SummaryRow& row : stage.summary) {
     std::printf("  %-*s  %s\n", static_cast<int>(width), row.label.c_str(), row.value.c_str());
   }
+  std::fflush(stdout);
 }
 
 int runFit(const FitOptions& o) {
@@ -47,27 +53,17 @@ int runFit(const FitOptions& o) {
   if (!load.ok) return kExitFailure;
   const Scenario& scenario = load.scenario;
 
-  GaitProfile profile;
-  try {
-    // The scenario language resolves gait files to absolute paths.
-    profile = io::resolveGaitProfile(scenario.gait, ".", io::gaitDataDirectory(REHABSIM_GAIT_DATA_DIR));
-  } catch (const io::GaitFileError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitFailure;
-  }
-  const FitResult fit = fitReference(scenario, profile);
-  printSummary(scenario, fit);
-  if (!fit.message.empty()) (fit.feasible ? std::cout : std::cerr) << "note: " << fit.message << "\n";
-  if (!fit.feasible) {
-    std::cerr << "rehabsim fit: " << scenario.name << ": no feasible reference\n";
+  const ReferenceStage stage = buildReference(scenario);
+  printSummary(scenario, stage);
+  if (!stage.ok) {
+    std::cerr << "rehabsim fit: " << scenario.name << ": " << stage.error << "\n";
     return kExitFailure;
   }
   if (!o.output.empty()) {
     io::StagedOutput out(o.output);
-    out.writeText("reference.csv",
-                  io::referenceCsv(*fit.reference, scenario.duration_s(), scenario.simulation.sample_time_s));
+    writeReferenceFiles(scenario, stage, out);
     out.commit();
-    std::cout << "wrote " << (std::filesystem::path(o.output) / "reference.csv").string() << "\n";
+    std::cout << "wrote " << (std::filesystem::path(o.output) / "reference.csv").string() << ", fit_summary.json\n";
   }
   return kExitOk;
 }
@@ -84,7 +80,7 @@ void addFitCommand(CLI::App& root, Action& action) {
   sub->add_option("--feasibility", options->feasibility,
                   "strict: fail when the gait does not fit the limits; relax: shrink its amplitude until it does")
       ->check(CLI::IsMember({"strict", "relax"}));
-  sub->add_option("-o,--output", options->output, "Folder to write reference.csv to");
+  sub->add_option("-o,--output", options->output, "Folder to write reference.csv and fit_summary.json to");
   sub->callback([&action, options] { action = [options] { return runFit(*options); }; });
 }
 

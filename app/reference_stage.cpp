@@ -1,9 +1,11 @@
 #include "app/reference_stage.h"
 
-#include <nlohmann/json.hpp>
+#include <stdexcept>
 
+#include "app/fit_summary_rows.h"
 #include "engine/reference/analytic_reference.h"
 #include "engine/reference/fit_reference.h"
+#include "io/fit_summary_json.h"
 #include "io/gait_loader.h"
 #include "io/reference_csv.h"
 
@@ -13,7 +15,7 @@ ReferenceStage buildReference(const Scenario& scenario) {
   ReferenceStage stage;
   if (scenario.reference.source == ReferenceSource::Analytic) {
     stage.reference = std::make_shared<AnalyticReference>(scenario.gait);
-    stage.summary_rows.push_back({"reference", "analytic (cosine over each joint's range)"});
+    stage.summary.push_back({"reference", "analytic (cosine over each joint's range)"});
     stage.ok = true;
     return stage;
   }
@@ -28,24 +30,23 @@ ReferenceStage buildReference(const Scenario& scenario) {
     return stage;
   }
   const FitResult fit = fitReference(scenario, profile);
-  for (const SummaryRow& row : fitSummaryRows(fit.summary)) stage.summary_rows.push_back({row.label, row.value});
+  stage.fitted = true;
+  stage.summary = fitSummaryRows(fit.summary);
   if (!fit.feasible) {
     stage.error = "reference fit infeasible: " + fit.message;
     return stage;
   }
-  if (!fit.message.empty()) stage.summary_rows.push_back({"note", fit.message});
+  if (!fit.message.empty()) stage.summary.push_back({"note", fit.message});
   stage.reference = fit.reference;
   stage.ok = true;
   return stage;
 }
 
 void writeReferenceFiles(const Scenario& scenario, const ReferenceStage& stage, io::StagedOutput& out) {
-  if (!scenario.output.reference) return;
+  if (!stage.ok) throw std::logic_error("writeReferenceFiles: the reference stage failed");
   out.writeText("reference.csv",
                 io::referenceCsv(*stage.reference, scenario.duration_s(), scenario.simulation.sample_time_s));
-  nlohmann::ordered_json summary = nlohmann::ordered_json::object();
-  for (const auto& [label, value] : stage.summary_rows) summary[label] = value;
-  out.writeText("fit_summary.json", summary.dump(2) + "\n");
+  out.writeText("fit_summary.json", io::fitSummaryJson(stage.summary));
 }
 
 }  // namespace rehab::app

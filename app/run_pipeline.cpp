@@ -29,10 +29,9 @@ PipelineResult runPipeline(const Scenario& scenario, const std::filesystem::path
     if (wanted.metrics) out.writeText("metrics.json", io::metricsJson(run.metrics, scenario.name));
     out.writeText("run.json", io::runJson(run.record));
     if (!scenario.source_text.empty()) out.writeText("scenario.rehab", scenario.source_text);
-    writeReferenceFiles(scenario, reference, out);
+    if (wanted.reference) writeReferenceFiles(scenario, reference, out);
     if (wanted.motion || wanted.plots || wanted.report || wanted.frames) {
-      render::RunVisualsInput visuals{run.record, run.metrics, scenario.source_text, {}, wanted};
-      for (const auto& [label, value] : reference.summary_rows) visuals.fit_summary.push_back({label, value});
+      const render::RunVisualsInput visuals{run.record, run.metrics, scenario.source_text, reference.summary, wanted};
       render::writeRunVisuals(visuals, out);
     }
     out.commit();

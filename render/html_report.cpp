@@ -120,7 +120,7 @@ std::string runReportHtml(const RunReport& r) {
     h += "<p class=\"note\">No fit summary for this run.</p>\n";
   } else {
     h += "<table class=\"fit\">\n<tbody>\n";
-    for (const FitSummaryRow& row : r.fit_summary)
+    for (const io::SummaryRow& row : r.fit_summary)
       h += "<tr><th>" + htmlEscaped(row.label) + "</th><td>" + htmlEscaped(row.value) + "</td></tr>\n";
     h += "</tbody>\n</table>\n";
   }
@@ -176,6 +176,7 @@ std::string batchReportHtml(const BatchReport& r) {
   h += "</tbody>\n</table>\n";
   h += "<p class=\"note\">Values from each run's metrics.json, printed to 4 significant digits.</p>\n";
   if (!r.plots.empty()) h += "<h2>Plots</h2>\n" + figures(r.plots);
+  if (!r.plots_note.empty()) h += "<h2>Plots</h2>\n<p class=\"note\">" + htmlEscaped(r.plots_note) + "</p>\n";
   if (!r.batch_text.empty()) h += "<h2>Batch</h2>\n<pre>" + htmlEscaped(r.batch_text) + "</pre>\n";
   return h + "</body>\n</html>\n";
 }

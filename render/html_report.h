@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/model/metrics.h"
+#include "io/summary_row.h"
 #include "render/batch_summary.h"
 
 namespace rehab::render {
@@ -18,11 +19,6 @@ std::string formatMetric(double value);
 std::string formatSettlingTime(double value_s);
 
 std::string htmlEscaped(const std::string& text);
-
-struct FitSummaryRow {
-  std::string label;
-  std::string value;
-};
 
 // An image embedded in the report as a data: URI, with optional links to
 // files beside the report (e.g. the SVG of a plot).
@@ -40,7 +36,7 @@ struct ReportFrame {
 struct RunReport {
   std::string title;
   std::string scenario_text;
-  std::vector<FitSummaryRow> fit_summary;
+  std::vector<io::SummaryRow> fit_summary;
   RunMetrics metrics;
   double duration_s = 0.0;
   std::size_t sample_count = 0;
@@ -58,6 +54,7 @@ struct BatchReport {
   std::string batch_text;   // the batch description, shown verbatim
   std::vector<BatchRunSummary> runs;
   std::vector<ReportImage> plots;
+  std::string plots_note;   // why there is no plot (render/batch_plots.h); empty: none
 };
 std::string batchReportHtml(const BatchReport& report);
 

@@ -16,7 +16,7 @@ struct RunVisualsInput {
   RunRecord record;
   RunMetrics metrics;                     // the same values as metrics.json
   std::string scenario_text;              // shown verbatim in the report
-  std::vector<FitSummaryRow> fit_summary; // may be empty
+  std::vector<io::SummaryRow> fit_summary; // may be empty
   OutputSettings output;                  // uses motion, plots, report, frames and the frame size / rate
 };
 

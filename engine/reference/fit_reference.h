@@ -10,7 +10,7 @@
 
 namespace rehab {
 
-// What the fit found, for reports.
+// What the fit found, in numbers (app/fit_summary_rows.h prints them).
 struct FitSummary {
   PerJoint<double> residual_rms_deg;     // fitted curve vs the mapped (and scaled) gait samples
   PerJoint<double> residual_max_deg;
@@ -64,11 +64,7 @@ struct FitResult {
 // fitted; throws std::logic_error on programming errors.
 FitResult fitReference(const Scenario& scenario, const GaitProfile& profile);
 
-// The summary as printable rows, e.g. {"hip residual RMS", "0.412 deg"}.
-struct SummaryRow {
-  std::string label;
-  std::string value;
-};
-std::vector<SummaryRow> fitSummaryRows(const FitSummary& summary);
+// Printable rows of the summary: app/fit_summary_rows.h (presentation lives
+// with the command and the reports, not in the engine).
 
 }  // namespace rehab

@@ -1,35 +1,50 @@
 // `rehabsim fit` driven in-process.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "app/commands.h"
+#include "io/fit_summary_json.h"
 
 namespace rehab::app {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct CommandRun {
   int exit_code = -1;
   std::string out;
+  std::string err;
 };
 
-CommandRun runFitCommand(std::vector<std::string> args) {
+CommandRun runCommand(void (*add)(CLI::App&, Action&), const std::string& name, std::vector<std::string> args) {
   CLI::App root;
   Action action;
-  addFitCommand(root, action);
-  args.insert(args.begin(), "fit");
+  add(root, action);
+  args.insert(args.begin(), name);
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   root.parse(reversed);
   CommandRun run;
   ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
   run.exit_code = action();
   std::fflush(stdout);
+  run.err = ::testing::internal::GetCapturedStderr();
   run.out = ::testing::internal::GetCapturedStdout();
   return run;
+}
+
+CommandRun runFitCommand(std::vector<std::string> args) { return runCommand(addFitCommand, "fit", std::move(args)); }
+
+std::string readText(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 TEST(FitCommand, PrintsTheSummaryWithTheTorqueMarginAndWritesReferenceCsv) {
@@ -48,6 +63,11 @@ TEST(FitCommand, PrintsTheSummaryWithTheTorqueMarginAndWritesReferenceCsv) {
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_GT(rows, 400);  // at least 2 s at 5 ms
+  // The summary file holds the printed rows.
+  const std::vector<io::SummaryRow> summary = io::readFitSummaryJson(folder / "fit_summary.json");
+  ASSERT_FALSE(summary.empty());
+  EXPECT_EQ(summary[0].label, "hip residual RMS");
+  EXPECT_NE(run.out.find("wrote " + (folder / "reference.csv").string() + ", fit_summary.json"), std::string::npos);
   std::filesystem::remove_all(folder);
 }
 
@@ -57,7 +77,66 @@ TEST(FitCommand, InfeasibleScenarioFailsWithoutOutput) {
   const CommandRun run = runFitCommand({"--frequency", "0.5", "--load", "constant:200", "-o", folder.string()});
   EXPECT_EQ(run.exit_code, kExitFailure);
   EXPECT_NE(run.out.find("fit: INFEASIBLE"), std::string::npos) << run.out;
-  EXPECT_FALSE(std::filesystem::exists(folder / "reference.csv"));
+  // The summary of the shape's fit still shows how far off the limits are.
+  EXPECT_NE(run.out.find("knee torque margin"), std::string::npos) << run.out;
+  // The reference stage's own message, as `run` and `batch` report it.
+  EXPECT_NE(run.err.find("rehabsim fit: default: BSMC, 0.2 Hz, no load: reference fit infeasible: the gait (amplitude scale 1.000) cannot "
+                         "be fitted within the limits: "),
+            std::string::npos)
+      << run.err;
+  EXPECT_FALSE(std::filesystem::exists(folder));
+}
+
+// `fit` and `run` share one reference stage: the same scenario gives the
+// same reference.csv and the same fit_summary.json rows (the fit's wall
+// time aside), and a missing gait file the same message.
+TEST(FitCommand, WritesWhatTheRunFolderHolds) {
+  const fs::path fit_folder = fs::temp_directory_path() / "rehabsim_fit_command_same_fit";
+  const fs::path run_folder = fs::temp_directory_path() / "rehabsim_fit_command_same_run";
+  fs::remove_all(fit_folder);
+  fs::remove_all(run_folder);
+  const CommandRun fit = runFitCommand({"--duration", "1", "-o", fit_folder.string()});
+  ASSERT_EQ(fit.exit_code, kExitOk) << fit.err;
+  const CommandRun run = runCommand(addRunCommand, "run", {"--duration", "1", "-q", "-o", run_folder.string()});
+  ASSERT_EQ(run.exit_code, kExitOk) << run.err;
+  EXPECT_EQ(readText(fit_folder / "reference.csv"), readText(run_folder / "reference.csv"));
+  const std::vector<io::SummaryRow> a = io::readFitSummaryJson(fit_folder / "fit_summary.json");
+  const std::vector<io::SummaryRow> b = io::readFitSummaryJson(run_folder / "fit_summary.json");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(a.size(), 10u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].label, b[i].label);
+    if (a[i].label != "fit time") {
+      EXPECT_EQ(a[i].value, b[i].value) << a[i].label;
+    }
+    // Every row is printed.
+    EXPECT_NE(fit.out.find("  " + a[i].label + " "), std::string::npos) << a[i].label;
+  }
+  fs::remove_all(fit_folder);
+  fs::remove_all(run_folder);
+
+  // The built-in gait profiles from a folder that does not exist.
+  ::setenv("REHABSIM_GAIT_DATA", "/nonexistent/rehabsim_gait_data", 1);
+  const CommandRun missing_fit = runFitCommand({});
+  const CommandRun missing_run = runCommand(addRunCommand, "run", {"-q", "-o", run_folder.string()});
+  ::unsetenv("REHABSIM_GAIT_DATA");
+  EXPECT_EQ(missing_fit.exit_code, kExitFailure);
+  EXPECT_EQ(missing_run.exit_code, kExitFailure);
+  EXPECT_NE(missing_fit.err.find("rehabsim fit: default: BSMC, 0.2 Hz, no load: gait profile: "), std::string::npos) << missing_fit.err;
+  const std::string message = missing_fit.err.substr(missing_fit.err.find("gait profile: "));
+  EXPECT_NE(missing_run.err.find(message), std::string::npos) << missing_run.err << " vs " << message;
+}
+
+TEST(FitCommand, AnAnalyticReferenceIsNotFitted) {
+  const fs::path folder = fs::temp_directory_path() / "rehabsim_fit_command_analytic";
+  fs::remove_all(folder);
+  const CommandRun run = runFitCommand({"--set", "reference.source=analytic", "-o", folder.string()});
+  ASSERT_EQ(run.exit_code, kExitOk) << run.err;
+  EXPECT_NE(run.out.find("fit: none (reference { source = analytic })"), std::string::npos) << run.out;
+  const std::vector<io::SummaryRow> rows = io::readFitSummaryJson(folder / "fit_summary.json");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].label, "reference");
+  fs::remove_all(folder);
 }
 
 }  // namespace

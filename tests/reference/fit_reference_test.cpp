@@ -58,9 +58,8 @@ TEST(FitReference, PaperConditionsAreFeasibleAndHoldAllConstraints) {
       EXPECT_LE(fit.summary.torque_fraction[j], 0.8 + 1e-6);
     }
     expectConstraintsHold(s, *fit.reference, s.reference.torque_fraction_limit);
-    std::cout << c.label() << ":";
-    for (const SummaryRow& row : fitSummaryRows(fit.summary)) std::cout << " [" << row.label << ": " << row.value << "]";
-    std::cout << "\n";
+    std::cout << c.label() << ": knee torque fraction " << fit.summary.torque_fraction.knee << ", "
+              << fit.summary.iterations << " Ipopt iterations\n";
   }
 }
 

@@ -1,0 +1,37 @@
+#include "app/fit_summary_rows.h"
+
+#include <cstdio>
+#include <string>
+
+namespace rehab::app {
+
+std::vector<io::SummaryRow> fitSummaryRows(const FitSummary& s) {
+  auto number = [](const char* format, double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, format, value);
+    return std::string(text);
+  };
+  std::vector<io::SummaryRow> rows;
+  for (Joint j : kJoints) {
+    const std::string joint = name(j);
+    rows.push_back({joint + " residual RMS", number("%.3f deg", s.residual_rms_deg[j])});
+    rows.push_back({joint + " residual max", number("%.3f deg", s.residual_max_deg[j])});
+    rows.push_back({joint + " torque margin", number("%.1f %% of available torque", 100.0 * s.torque_fraction[j]) +
+                                                  number(" at %.1f %% of the cycle", s.torque_fraction_percent[j])});
+    rows.push_back({joint + " peak velocity", number("%.1f deg/s", s.peak_velocity_deg_s[j])});
+    rows.push_back({joint + " peak acceleration", number("%.1f deg/s^2", s.peak_acceleration_deg_s2[j])});
+  }
+  rows.push_back({"worst constraint", s.worst_constraint + number(" at %.3f of its limit", s.worst_constraint_value)});
+  rows.push_back({"range of motion", s.range_excess_deg <= 0.0 ? number("inside by %.2g deg", -s.range_excess_deg)
+                                                                 : number("exceeded by %.3g deg", s.range_excess_deg)});
+  rows.push_back({"load used for torque", number("%.2f N (peak of the load profile)", s.load_N)});
+  rows.push_back({"amplitude scale", number("%.3f", s.amplitude_scale)});
+  rows.push_back({"Fourier harmonics", number("%.0f", s.harmonics)});
+  rows.push_back({"collocation points", number("%.0f", s.collocation_points)});
+  rows.push_back({"Ipopt status", s.ipopt_status});
+  rows.push_back({"Ipopt iterations", number("%.0f", s.iterations) + number(" in %.0f solve(s)", s.solves)});
+  rows.push_back({"fit time", number("%.1f ms", s.time_ms)});
+  return rows;
+}
+
+}  // namespace rehab::app
