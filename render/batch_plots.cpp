@@ -26,8 +26,18 @@ Rgb controllerColour(std::size_t i) {
 
 }  // namespace
 
+std::string batchPlotsNote(const std::vector<BatchRunSummary>& runs) {
+  const std::size_t conditions = distinct(runs, &BatchRunSummary::condition).size();
+  if (conditions <= kMaxBarConditions) return {};
+  return "No bar plot: this batch has " + std::to_string(conditions) + " conditions, more than the " +
+         std::to_string(kMaxBarConditions) +
+         " that bars per condition show readably. Plots for large batches come in a later version; the table "
+         "above and summary.csv hold every run.";
+}
+
 std::vector<NamedFigure> batchFigures(const std::vector<BatchRunSummary>& runs) {
   const std::vector<std::string> conditions = distinct(runs, &BatchRunSummary::condition);
+  if (conditions.empty() || conditions.size() > kMaxBarConditions) return {};
   const std::vector<std::string> controllers = distinct(runs, &BatchRunSummary::controller);
   struct Metric {
     const char* title;

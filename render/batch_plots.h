@@ -1,4 +1,6 @@
 #pragma once
+#include <cstddef>
+#include <string>
 #include <vector>
 
 #include "render/batch_summary.h"
@@ -11,6 +13,14 @@ namespace rehab::render {
 // and chattering [kPa/s], columns hip and knee. Where several runs share a
 // condition and controller (repeats, Monte-Carlo), the bar is their mean and
 // a whisker spans their minimum to maximum.
+// With more than kMaxBarConditions conditions bars are unreadable (a
+// 300-run sweep would draw 300 groups): no figure then, and
+// batchPlotsNote() says why. Plots for large batches are to come.
+inline constexpr std::size_t kMaxBarConditions = 12;
 std::vector<NamedFigure> batchFigures(const std::vector<BatchRunSummary>& runs);
+
+// Why batchFigures() draws nothing for these runs, for the report; empty
+// when it draws its figure (or when there is no run).
+std::string batchPlotsNote(const std::vector<BatchRunSummary>& runs);
 
 }  // namespace rehab::render

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "render/category_labels.h"
 #include "render/plot_ticks.h"
 
 namespace rehab::render {
@@ -159,15 +160,6 @@ void drawBars(cairo_t* cr, const Mapping& m, const BarGroups& b) {
   }
 }
 
-void drawCategoryLabels(cairo_t* cr, const Mapping& m, const BarGroups& b) {
-  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
-  font(cr, kFont_pt);
-  const double group_w = m.a.w / b.categories.size();
-  for (std::size_t c = 0; c < b.categories.size(); ++c) {
-    text(cr, m.a.x + (c + 0.5) * group_w, m.a.y + m.a.h + 11.0, b.categories[c], 0.5);
-  }
-}
-
 struct LegendEntry {
   std::string label;
   Rgb colour;
@@ -218,8 +210,18 @@ void drawLegend(cairo_t* cr, const std::vector<LegendEntry>& entries, double rig
 }
 
 void drawPanel(cairo_t* cr, const Panel& p, Area cell) {
-  const Area a{cell.x + kLeft, cell.y + kTop, cell.w - kLeft - kRight, cell.h - kTop - kBottom};
   const bool categorical = !p.bars.categories.empty();
+  // Category labels first: long ones (wrapped or vertical) take room from
+  // the plot area, at most kMaxLabelShare of the cell's height.
+  constexpr double kMaxLabelShare = 0.3;
+  CategoryLabelLayout labels;
+  double bottom = kBottom;
+  if (categorical) {
+    labels = layoutCategoryLabels(cr, p.bars.categories, cell.x + kLeft, cell.w - kLeft - kRight, 0.0,
+                                  kMaxLabelShare * cell.h);
+    bottom = std::max(kBottom, labels.height_pt + 4.0 + (p.x_label.empty() ? 0.0 : 14.0));
+  }
+  const Area a{cell.x + kLeft, cell.y + kTop, cell.w - kLeft - kRight, cell.h - kTop - bottom};
   Range xr, yr;
   dataRanges(p, xr, yr);
   double x0 = xr.low, x1 = xr.high, y0 = yr.low, y1 = yr.high;
@@ -289,7 +291,11 @@ void drawPanel(cairo_t* cr, const Panel& p, Area cell) {
     cairo_stroke(cr);
     text(cr, a.x - 3.5, m.py(v) + 3.0, tickLabel(v, yt.step), 1.0);
   }
-  if (categorical) drawCategoryLabels(cr, m, p.bars);
+  if (categorical) {
+    for (CategoryLabel& label : labels.labels) label.box.y += a.y + a.h;
+    drawCategoryLabels(cr, labels);
+    font(cr, kFont_pt);
+  }
   if (!categorical) {
     for (double v : xt.values) {
       cairo_move_to(cr, m.px(v), a.y + a.h);
@@ -298,7 +304,9 @@ void drawPanel(cairo_t* cr, const Panel& p, Area cell) {
       text(cr, m.px(v), a.y + a.h + 10.5, tickLabel(v, xt.step), 0.5);
     }
   }
-  if (!p.x_label.empty()) text(cr, a.x + a.w / 2, a.y + a.h + 23.0, p.x_label, 0.5);
+  if (!p.x_label.empty()) {
+    text(cr, a.x + a.w / 2, a.y + a.h + (categorical ? labels.height_pt + 11.0 : 23.0), p.x_label, 0.5);
+  }
   if (!p.y_label.empty()) {
     cairo_save(cr);
     cairo_move_to(cr, cell.x + 12.0, a.y + a.h / 2 + textWidth(cr, p.y_label) / 2);

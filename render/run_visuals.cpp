@@ -134,6 +134,7 @@ VisualsSummary writeBatchVisuals(const BatchVisualsInput& in, io::StagedOutput& 
   report.batch_text = in.batch_text;
   report.runs = in.runs;
   if (!in.runs.empty()) report.plots = writeFigures(batchFigures(in.runs), out, summary);
+  report.plots_note = batchPlotsNote(in.runs);
   stageBytes(out, summary, "report.html", batchReportHtml(report));
   return summary;
 }

@@ -1,0 +1,155 @@
+#include "render/category_labels.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rehab::render {
+
+namespace {
+
+constexpr double kFont_pt = 8.5;    // as the plots' other labels (plot_figure.cpp)
+constexpr double kGap_pt = 3.0;     // between two labels' boxes
+constexpr double kPad_pt = 3.0;     // between the axis and the labels
+constexpr int kMaxLines = 3;
+const char* const kEllipsis = "\u2026";
+
+double advance(cairo_t* cr, const std::string& s) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  return e.x_advance;
+}
+
+std::vector<std::string> words(const std::string& text) {
+  std::vector<std::string> out;
+  std::string word;
+  for (char c : text) {
+    if (c == ' ') {
+      if (!word.empty()) out.push_back(word);
+      word.clear();
+    } else {
+      word += c;
+    }
+  }
+  if (!word.empty()) out.push_back(word);
+  return out;
+}
+
+// Greedy wrap at spaces; empty when a word alone is wider than `width` or it
+// takes more than kMaxLines lines.
+std::vector<std::string> wrap(cairo_t* cr, const std::string& text, double width) {
+  std::vector<std::string> lines;
+  for (const std::string& word : words(text)) {
+    if (advance(cr, word) > width) return {};
+    if (!lines.empty() && advance(cr, lines.back() + " " + word) <= width) {
+      lines.back() += " " + word;
+    } else {
+      lines.push_back(word);
+    }
+  }
+  if (lines.size() > static_cast<std::size_t>(kMaxLines)) return {};
+  return lines;
+}
+
+// The longest prefix (whole UTF-8 characters, trailing spaces and commas
+// dropped) that fits `width` with an ellipsis; the text itself when it fits.
+std::string shortened(cairo_t* cr, const std::string& text, double width) {
+  if (advance(cr, text) <= width) return text;
+  std::string prefix = text;
+  while (!prefix.empty()) {
+    while (!prefix.empty() && (static_cast<unsigned char>(prefix.back()) & 0xC0) == 0x80) prefix.pop_back();
+    if (!prefix.empty()) prefix.pop_back();
+    while (!prefix.empty() && (prefix.back() == ' ' || prefix.back() == ',')) prefix.pop_back();
+    if (advance(cr, prefix + kEllipsis) <= width) return prefix + kEllipsis;
+  }
+  return kEllipsis;
+}
+
+}  // namespace
+
+void selectLabelFont(cairo_t* cr) {
+  cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, kFont_pt);
+}
+
+CategoryLabelLayout layoutCategoryLabels(cairo_t* cr, const std::vector<std::string>& categories, double left_x,
+                                         double width_pt, double top_y, double max_length_pt) {
+  CategoryLabelLayout layout;
+  if (categories.empty()) return layout;
+  selectLabelFont(cr);
+  cairo_font_extents_t font;
+  cairo_font_extents(cr, &font);
+  const double line_h = std::max(font.height, font.ascent + font.descent);
+  const double group_w = width_pt / static_cast<double>(categories.size());
+  const double usable_w = group_w - kGap_pt;
+  auto centre = [&](std::size_t c) { return left_x + (static_cast<double>(c) + 0.5) * group_w; };
+
+  // 1 and 2: horizontal, wrapped only if some name needs it.
+  bool one_line = true;
+  for (const std::string& name : categories) one_line = one_line && advance(cr, name) <= usable_w;
+  std::vector<std::vector<std::string>> wrapped;
+  bool horizontal = usable_w > 0.0;
+  for (std::size_t c = 0; c < categories.size() && horizontal; ++c) {
+    wrapped.push_back(one_line ? std::vector<std::string>{categories[c]} : wrap(cr, categories[c], usable_w));
+    horizontal = !wrapped.back().empty() || categories[c].empty();
+  }
+  if (horizontal) {
+    for (std::size_t c = 0; c < categories.size(); ++c) {
+      CategoryLabel label;
+      label.lines = wrapped[c];
+      double w = 0.0;
+      for (const std::string& line : label.lines) w = std::max(w, advance(cr, line));
+      const double n = static_cast<double>(label.lines.size());
+      label.box = {centre(c) - w / 2.0, top_y + kPad_pt, w, n > 0 ? (n - 1.0) * line_h + font.ascent + font.descent : 0.0};
+      layout.height_pt = std::max(layout.height_pt, label.box.y + label.box.h - top_y);
+      layout.labels.push_back(label);
+    }
+    return layout;
+  }
+
+  // 3: vertical; every k-th when one line each does not fit the groups.
+  const double thickness = font.ascent + font.descent;
+  const std::size_t every =
+      static_cast<std::size_t>(std::max(1.0, std::ceil((thickness + kGap_pt) / std::max(group_w, 1e-9))));
+  for (std::size_t c = 0; c < categories.size(); ++c) {
+    CategoryLabel label;
+    label.vertical = true;
+    const double x = centre(c) - thickness / 2.0;
+    const bool inside = x >= left_x && x + thickness <= left_x + width_pt;  // only in question when thinned out
+    if (c % every == 0 && inside && !categories[c].empty()) {
+      label.lines = {shortened(cr, categories[c], max_length_pt)};
+      const double length = advance(cr, label.lines[0]);
+      label.box = {x, top_y + kPad_pt, thickness, length};
+      layout.height_pt = std::max(layout.height_pt, kPad_pt + length);
+    }
+    layout.labels.push_back(label);
+  }
+  return layout;
+}
+
+void drawCategoryLabels(cairo_t* cr, const CategoryLabelLayout& layout) {
+  selectLabelFont(cr);
+  cairo_font_extents_t font;
+  cairo_font_extents(cr, &font);
+  const double line_h = std::max(font.height, font.ascent + font.descent);
+  for (const CategoryLabel& label : layout.labels) {
+    if (label.lines.empty()) continue;
+    if (label.vertical) {
+      // Rotated by -90 deg: the baseline runs upwards, the ascent to the
+      // left; the text starts at the box's bottom and ends at its top.
+      cairo_save(cr);
+      cairo_move_to(cr, label.box.x + font.ascent, label.box.y + label.box.h);
+      cairo_rotate(cr, -M_PI / 2.0);
+      cairo_show_text(cr, label.lines[0].c_str());
+      cairo_restore(cr);
+      continue;
+    }
+    const double centre_x = label.box.x + label.box.w / 2.0;
+    for (std::size_t i = 0; i < label.lines.size(); ++i) {
+      const std::string& line = label.lines[i];
+      cairo_move_to(cr, centre_x - advance(cr, line) / 2.0, label.box.y + font.ascent + static_cast<double>(i) * line_h);
+      cairo_show_text(cr, line.c_str());
+    }
+  }
+}
+
+}  // namespace rehab::render

@@ -1,0 +1,182 @@
+// Batch plots: category labels never overlap, however long the condition
+// names; bars only up to kMaxBarConditions conditions.
+#include <cairo.h>
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "render/batch_plots.h"
+#include "render/category_labels.h"
+#include "render/html_report.h"
+#include "render/plot_figure.h"
+
+namespace rehab::render {
+namespace {
+
+// A cairo context to measure text with, as the figures do.
+struct Measure {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 8, 8);
+  cairo_t* cr = cairo_create(surface);
+  ~Measure() {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+  }
+  double advance(const std::string& s) const {
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, s.c_str(), &e);
+    return e.x_advance;
+  }
+};
+
+// The batch figure's panel: 468 pt wide, 2 columns, 50 + 10 pt margins.
+constexpr double kLeft = 50.0, kWidth = 468.0 / 2 - 60.0, kMaxLength = 0.3 * 165.0;
+
+std::vector<std::string> conditions(std::size_t n, const std::string& pattern) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < n; ++i) out.push_back(pattern + " " + std::to_string(i + 1));
+  return out;
+}
+
+// Boxes of distinct labels do not intersect; each holds its lines (measured
+// here again) and stays in its panel's column and in the reserved height.
+void expectNoOverlap(const std::vector<std::string>& names) {
+  Measure m;
+  const CategoryLabelLayout layout = layoutCategoryLabels(m.cr, names, kLeft, kWidth, 0.0, kMaxLength);
+  ASSERT_EQ(layout.labels.size(), names.size());
+  selectLabelFont(m.cr);
+  cairo_font_extents_t font;
+  cairo_font_extents(m.cr, &font);
+  std::size_t drawn = 0;
+  for (std::size_t i = 0; i < layout.labels.size(); ++i) {
+    const CategoryLabel& a = layout.labels[i];
+    if (a.lines.empty()) continue;
+    ++drawn;
+    for (std::size_t k = i + 1; k < layout.labels.size(); ++k) {
+      const CategoryLabel& b = layout.labels[k];
+      if (b.lines.empty()) continue;
+      EXPECT_FALSE(a.box.intersects(b.box)) << names.size() << " labels: '" << names[i] << "' and '" << names[k] << "'";
+    }
+    for (const std::string& line : a.lines) {
+      const double extent = a.vertical ? a.box.h : a.box.w;
+      EXPECT_LE(m.advance(line), extent + 1e-9) << line;
+    }
+    // At least ascent + descent per line across the text.
+    const double thickness = a.vertical ? a.box.w : a.box.h;
+    EXPECT_GE(thickness + 1e-9, (font.ascent + font.descent) * (a.vertical ? 1.0 : static_cast<double>(a.lines.size())));
+    EXPECT_GE(a.box.x, kLeft - 1e-9) << names[i];
+    EXPECT_LE(a.box.x + a.box.w, kLeft + kWidth + 1e-9) << names[i];
+    EXPECT_GE(a.box.y, 0.0);
+    EXPECT_LE(a.box.y + a.box.h, layout.height_pt + 1e-9);
+    if (a.vertical) {
+      EXPECT_LE(a.box.h, kMaxLength + 1e-9);
+    }
+  }
+  // Up to twelve conditions (all the bar plot shows) every one is labelled.
+  if (names.size() <= kMaxBarConditions) {
+    EXPECT_EQ(drawn, names.size()) << "labels left out";
+  }
+  EXPECT_GT(drawn, 0u);
+}
+
+TEST(CategoryLabels, ShortNamesStayOnOneHorizontalLine) {
+  Measure m;
+  const std::vector<std::string> names = {"0.2 Hz", "0.5 Hz"};
+  const CategoryLabelLayout layout = layoutCategoryLabels(m.cr, names, kLeft, kWidth, 0.0, kMaxLength);
+  ASSERT_EQ(layout.labels.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_FALSE(layout.labels[i].vertical);
+    EXPECT_EQ(layout.labels[i].lines, std::vector<std::string>{names[i]});
+  }
+  expectNoOverlap(names);
+}
+
+// The paper batch's conditions: "frequency, load" in 4 groups of 43 pt did
+// overlap on one line; wrapped, every word is kept.
+TEST(CategoryLabels, ThePaperBatchConditionsWrapWithoutOverlap) {
+  const std::vector<std::string> names = {"0.2 Hz, none", "0.2 Hz, ramp", "0.5 Hz, none", "0.5 Hz, ramp"};
+  Measure m;
+  selectLabelFont(m.cr);
+  double widest = 0;
+  for (const std::string& n : names) widest = std::max(widest, m.advance(n));
+  const CategoryLabelLayout layout = layoutCategoryLabels(m.cr, names, kLeft, kWidth, 0.0, kMaxLength);
+  if (widest > kWidth / 4 - 3.0) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const CategoryLabel& label = layout.labels[i];
+      EXPECT_FALSE(label.vertical);
+      std::string joined;
+      for (const std::string& line : label.lines) joined += (joined.empty() ? "" : " ") + line;
+      EXPECT_EQ(joined, names[i]);
+    }
+  }
+  expectNoOverlap(names);
+}
+
+TEST(CategoryLabels, LongNamesNeverOverlapForUpToTwelveConditionsAndBeyond) {
+  const std::string longest = "gait.frequency = 0.2 Hz, load = 0 N -> 75.44 N over 15 s, subject.mass = 95 kg";
+  for (std::size_t n : {1u, 2u, 3u, 4u, 6u, 8u, 12u, 20u, 40u}) {
+    SCOPED_TRACE(n);
+    expectNoOverlap(conditions(n, longest));
+    expectNoOverlap(conditions(n, "subject.mass = 95 kg"));
+    expectNoOverlap(conditions(n, "averyveryverylongunbreakableconditionname"));
+  }
+  // Vertical ones are shortened with an ellipsis.
+  Measure m;
+  const CategoryLabelLayout layout = layoutCategoryLabels(m.cr, conditions(12, longest), kLeft, kWidth, 0.0, kMaxLength);
+  ASSERT_TRUE(layout.labels[0].vertical);
+  const std::string& line = layout.labels[0].lines.at(0);
+  EXPECT_EQ(line.substr(line.size() - 3), "\u2026");
+  EXPECT_EQ(longest.rfind(line.substr(0, line.size() - 3), 0), 0u);
+}
+
+BatchRunSummary run(const std::string& condition, const std::string& controller, double rmse_deg) {
+  BatchRunSummary r;
+  r.run_name = condition + "_" + controller;
+  r.condition = condition;
+  r.controller = controller;
+  for (Joint j : kJoints) {
+    r.metrics.joint[j].rmse_deg = rmse_deg;
+    r.metrics.joint[j].max_abs_error_deg = 2 * rmse_deg;
+    r.metrics.joint[j].chattering_kPa_per_s = 100 * rmse_deg;
+  }
+  return r;
+}
+
+std::vector<BatchRunSummary> batchOf(std::size_t conditions_count) {
+  std::vector<BatchRunSummary> runs;
+  for (std::size_t c = 0; c < conditions_count; ++c) {
+    for (const char* controller : {"bsmc", "smc"}) {
+      runs.push_back(run("gait.frequency = 0." + std::to_string(c) + " Hz, load = ramp", controller, 1.0 + c));
+    }
+  }
+  return runs;
+}
+
+TEST(BatchPlots, BarsUpToTwelveConditions) {
+  const std::vector<BatchRunSummary> runs = batchOf(kMaxBarConditions);
+  const std::vector<NamedFigure> figures = batchFigures(runs);
+  ASSERT_EQ(figures.size(), 1u);
+  EXPECT_EQ(figures[0].name, "metrics_by_condition");
+  ASSERT_EQ(figures[0].figure.panels.size(), 6u);
+  EXPECT_EQ(figures[0].figure.panels[0].bars.categories.size(), kMaxBarConditions);
+  EXPECT_EQ(batchPlotsNote(runs), "");
+  // It draws (long labels and all).
+  EXPECT_FALSE(figurePng(figures[0].figure, 1.0).empty());
+  EXPECT_FALSE(figureSvg(figures[0].figure).empty());
+}
+
+TEST(BatchPlots, NoBarsPastTwelveConditionsAndTheReportSaysWhy) {
+  const std::vector<BatchRunSummary> runs = batchOf(kMaxBarConditions + 1);
+  EXPECT_TRUE(batchFigures(runs).empty());
+  const std::string note = batchPlotsNote(runs);
+  EXPECT_NE(note.find("13 conditions"), std::string::npos) << note;
+  EXPECT_NE(note.find("later version"), std::string::npos) << note;
+  BatchReport report;
+  report.runs = runs;
+  report.plots_note = note;
+  EXPECT_NE(batchReportHtml(report).find("Plots for large batches come in a later version"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rehab::render
