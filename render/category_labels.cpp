@@ -64,6 +64,46 @@ std::string shortened(cairo_t* cr, const std::string& text, double width) {
   return kEllipsis;
 }
 
+// The names without the words they all begin with, each then starting with
+// an ellipsis ("subject mass 50 kg", "subject mass 55 kg" -> "...50 kg",
+// "...55 kg"); the names themselves when they share no first word or one
+// would be left empty.
+std::vector<std::string> withoutCommonStart(const std::vector<std::string>& names) {
+  if (names.size() < 2) return names;
+  std::vector<std::vector<std::string>> split;
+  for (const std::string& n : names) split.push_back(words(n));
+  std::size_t common = split[0].size();
+  for (const std::vector<std::string>& w : split) {
+    std::size_t k = 0;
+    while (k < common && k < w.size() && w[k] == split[0][k]) ++k;
+    common = k;
+  }
+  if (common == 0) return names;
+  std::vector<std::string> out;
+  for (const std::vector<std::string>& w : split) {
+    if (w.size() <= common) return names;
+    std::string rest;
+    for (std::size_t k = common; k < w.size(); ++k) rest += (rest.empty() ? "" : " ") + w[k];
+    out.push_back(kEllipsis + rest);
+  }
+  return out;
+}
+
+// Horizontal lines for every name (steps 1 and 2), or empty when one does
+// not fit.
+std::vector<std::vector<std::string>> horizontalLines(cairo_t* cr, const std::vector<std::string>& names,
+                                                      double usable_w) {
+  if (!(usable_w > 0.0)) return {};
+  bool one_line = true;
+  for (const std::string& name : names) one_line = one_line && advance(cr, name) <= usable_w;
+  std::vector<std::vector<std::string>> lines;
+  for (const std::string& name : names) {
+    lines.push_back(one_line ? std::vector<std::string>{name} : wrap(cr, name, usable_w));
+    if (lines.back().empty() && !name.empty()) return {};
+  }
+  return lines;
+}
+
 }  // namespace
 
 void selectLabelFont(cairo_t* cr) {
@@ -83,15 +123,12 @@ CategoryLabelLayout layoutCategoryLabels(cairo_t* cr, const std::vector<std::str
   const double usable_w = group_w - kGap_pt;
   auto centre = [&](std::size_t c) { return left_x + (static_cast<double>(c) + 0.5) * group_w; };
 
-  // 1 and 2: horizontal, wrapped only if some name needs it.
-  bool one_line = true;
-  for (const std::string& name : categories) one_line = one_line && advance(cr, name) <= usable_w;
-  std::vector<std::vector<std::string>> wrapped;
-  bool horizontal = usable_w > 0.0;
-  for (std::size_t c = 0; c < categories.size() && horizontal; ++c) {
-    wrapped.push_back(one_line ? std::vector<std::string>{categories[c]} : wrap(cr, categories[c], usable_w));
-    horizontal = !wrapped.back().empty() || categories[c].empty();
-  }
+  // 1 and 2: horizontal, wrapped only if some name needs it; then the same
+  // without the words all names begin with.
+  const std::vector<std::string> shorter = withoutCommonStart(categories);
+  std::vector<std::vector<std::string>> wrapped = horizontalLines(cr, categories, usable_w);
+  if (wrapped.empty()) wrapped = horizontalLines(cr, shorter, usable_w);
+  const bool horizontal = !wrapped.empty();
   if (horizontal) {
     for (std::size_t c = 0; c < categories.size(); ++c) {
       CategoryLabel label;
@@ -116,7 +153,7 @@ CategoryLabelLayout layoutCategoryLabels(cairo_t* cr, const std::vector<std::str
     const double x = centre(c) - thickness / 2.0;
     const bool inside = x >= left_x && x + thickness <= left_x + width_pt;  // only in question when thinned out
     if (c % every == 0 && inside && !categories[c].empty()) {
-      label.lines = {shortened(cr, categories[c], max_length_pt)};
+      label.lines = {shortened(cr, shorter[c], max_length_pt)};
       const double length = advance(cr, label.lines[0]);
       label.box = {x, top_y + kPad_pt, thickness, length};
       layout.height_pt = std::max(layout.height_pt, kPad_pt + length);

@@ -35,8 +35,10 @@ void selectLabelFont(cairo_t* cr);
 // (measured with `cr`), tried in this order:
 //  1. every name on one line within its group (less a 3 pt gap);
 //  2. every name wrapped at spaces onto at most 3 such lines;
-//  3. vertical, one line each, shortened with "..." (one character, U+2026)
-//     to max_length_pt; when even vertical lines do not fit their groups,
+//     1 and 2 again with the words that all names begin with replaced by
+//     "..." (one character, U+2026), so that what tells them apart stays;
+//  3. vertical, one line each, so shortened and cut with "..." to
+//     max_length_pt; when even vertical lines do not fit their groups,
 //     only every k-th category is labelled.
 CategoryLabelLayout layoutCategoryLabels(cairo_t* cr, const std::vector<std::string>& categories, double left_x,
                                          double width_pt, double top_y, double max_length_pt);

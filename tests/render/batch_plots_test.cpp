@@ -121,13 +121,30 @@ TEST(CategoryLabels, LongNamesNeverOverlapForUpToTwelveConditionsAndBeyond) {
     expectNoOverlap(conditions(n, "subject.mass = 95 kg"));
     expectNoOverlap(conditions(n, "averyveryverylongunbreakableconditionname"));
   }
-  // Vertical ones are shortened with an ellipsis.
+  // Vertical ones are shortened with an ellipsis (the names share no first word).
+  std::vector<std::string> distinct_first;
+  for (int i = 1; i <= 12; ++i) distinct_first.push_back(std::to_string(i) + " " + longest);
+  expectNoOverlap(distinct_first);
   Measure m;
-  const CategoryLabelLayout layout = layoutCategoryLabels(m.cr, conditions(12, longest), kLeft, kWidth, 0.0, kMaxLength);
+  const CategoryLabelLayout layout = layoutCategoryLabels(m.cr, distinct_first, kLeft, kWidth, 0.0, kMaxLength);
   ASSERT_TRUE(layout.labels[0].vertical);
   const std::string& line = layout.labels[0].lines.at(0);
   EXPECT_EQ(line.substr(line.size() - 3), "\u2026");
-  EXPECT_EQ(longest.rfind(line.substr(0, line.size() - 3), 0), 0u);
+  EXPECT_EQ(distinct_first[0].rfind(line.substr(0, line.size() - 3), 0), 0u);
+}
+
+// Words every name begins with give way to an ellipsis, so that what tells
+// the conditions apart is what is shown (a 12-value mass sweep).
+TEST(CategoryLabels, ACommonStartIsLeftOut) {
+  std::vector<std::string> names;
+  for (int kg = 50; kg < 110; kg += 5) names.push_back("subject mass of " + std::to_string(kg) + " kilograms, load none");
+  expectNoOverlap(names);
+  Measure m;
+  const CategoryLabelLayout layout = layoutCategoryLabels(m.cr, names, kLeft, kWidth, 0.0, kMaxLength);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    ASSERT_FALSE(layout.labels[i].lines.empty());
+    EXPECT_EQ(layout.labels[i].lines[0].rfind("\u2026" + std::to_string(50 + 5 * i), 0), 0u) << layout.labels[i].lines[0];
+  }
 }
 
 BatchRunSummary run(const std::string& condition, const std::string& controller, double rmse_deg) {
