@@ -1,6 +1,6 @@
 // `rehabsim render RUN_DIR`: draws an existing run folder (timeseries.csv,
-// run.json, metrics.json, optional scenario.rehab) into plots, frames and a
-// report beside its files.
+// run.json, metrics.json; scenario.rehab and fit_summary.json when present;
+// io/run_folder.h) into plots, frames and a report beside its files.
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "io/motion_files.h"
 #include "io/run_files.h"
+#include "io/run_folder.h"
 #include "io/staged_output.h"
 #include "render/run_visuals.h"
 
@@ -42,33 +44,39 @@ int renderFolder(const RenderOptions& o) {
     std::cerr << o.folder << ": error: not a run folder (no such directory)\n";
     return kExitFailure;
   }
+  namespace file = io::run_folder;
   render::RunVisualsInput in;
   try {
     in.record = io::readRunFolder(folder);
-    in.metrics = io::readMetricsJson(folder / "metrics.json");
+    in.metrics = io::readMetricsJson(folder / file::kMetrics);
+    if (fs::exists(folder / file::kFitSummary)) {
+      for (auto& [label, value] : io::readFitSummaryJson(folder / file::kFitSummary)) {
+        in.fit_summary.push_back({std::move(label), std::move(value)});
+      }
+    }
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return kExitFailure;
   }
   if (in.record.samples.empty()) {
-    std::cerr << (folder / "timeseries.csv").string() << ": error: no samples to draw\n";
+    std::cerr << (folder / file::kTimeseries).string() << ": error: no samples to draw\n";
     return kExitFailure;
   }
-  in.scenario_text = readTextIfPresent(folder / "scenario.rehab");
+  in.scenario_text = readTextIfPresent(folder / file::kScenario);
   // Without any of the flags, everything but the OpenSim files.
   const bool any = o.frames || o.plots || o.report || o.motion;
   in.output.frames = any ? o.frames : true;
   in.output.plots = any ? o.plots : true;
   in.output.report = any ? o.report : true;
-  in.output.motion = o.motion;
   in.output.frame_width_px = o.width_px;
   in.output.frame_height_px = o.height_px;
   in.output.frame_rate_Hz = o.frame_rate_Hz;
 
   io::StagedOutput out(folder);
+  if (o.motion) io::writeMotionFiles(in.record, out);
   const render::VisualsSummary summary = render::writeRunVisuals(in, out);
   out.commit();
-  std::cout << "rendered " << folder.string() << ": " << summary.files.size() << " files";
+  std::cout << "rendered " << folder.string() << ": " << out.staged().size() << " files";
   if (summary.frame_count > 0) std::cout << ", " << summary.frame_count << " frames";
   if (summary.movie) std::cout << ", movie.mp4";
   std::cout << "\n";

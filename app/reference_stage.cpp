@@ -1,11 +1,11 @@
 #include "app/reference_stage.h"
 
-#include <nlohmann/json.hpp>
-
 #include "engine/reference/analytic_reference.h"
 #include "engine/reference/fit_reference.h"
 #include "io/gait_loader.h"
 #include "io/reference_csv.h"
+#include "io/run_files.h"
+#include "io/run_folder.h"
 
 namespace rehab::app {
 
@@ -41,11 +41,9 @@ ReferenceStage buildReference(const Scenario& scenario) {
 
 void writeReferenceFiles(const Scenario& scenario, const ReferenceStage& stage, io::StagedOutput& out) {
   if (!scenario.output.reference) return;
-  out.writeText("reference.csv",
+  out.writeText(io::run_folder::kReference,
                 io::referenceCsv(*stage.reference, scenario.duration_s(), scenario.simulation.sample_time_s));
-  nlohmann::ordered_json summary = nlohmann::ordered_json::object();
-  for (const auto& [label, value] : stage.summary_rows) summary[label] = value;
-  out.writeText("fit_summary.json", summary.dump(2) + "\n");
+  out.writeText(io::run_folder::kFitSummary, io::fitSummaryJson(stage.summary_rows));
 }
 
 }  // namespace rehab::app

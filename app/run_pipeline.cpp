@@ -5,7 +5,9 @@
 
 #include "app/reference_stage.h"
 #include "engine/sim/simulation.h"
+#include "io/motion_files.h"
 #include "io/run_files.h"
+#include "io/run_folder.h"
 #include "io/staged_output.h"
 #include "render/run_visuals.h"
 
@@ -23,19 +25,24 @@ PipelineResult runPipeline(const Scenario& scenario, const std::filesystem::path
     }
     const SimulationResult run = simulate(scenario, *reference.reference, options.progress);
 
+    // The run folder (io/run_folder.h); the report is drawn last so that it
+    // lists every other file.
+    namespace file = io::run_folder;
     io::StagedOutput out(folder);
     const OutputSettings& wanted = scenario.output;
-    if (wanted.timeseries) out.writeText("timeseries.csv", io::timeseriesCsv(run.record));
-    if (wanted.metrics) out.writeText("metrics.json", io::metricsJson(run.metrics, scenario.name));
-    out.writeText("run.json", io::runJson(run.record));
-    if (!scenario.source_text.empty()) out.writeText("scenario.rehab", scenario.source_text);
+    if (wanted.timeseries) out.writeText(file::kTimeseries, io::timeseriesCsv(run.record));
+    if (wanted.metrics) out.writeText(file::kMetrics, io::metricsJson(run.metrics, scenario.name));
+    out.writeText(file::kRun, io::runJson(run.record));
+    if (!scenario.source_text.empty()) out.writeText(file::kScenario, scenario.source_text);
     writeReferenceFiles(scenario, reference, out);
-    if (wanted.motion || wanted.plots || wanted.report || wanted.frames) {
+    if (wanted.motion) io::writeMotionFiles(run.record, out);
+    if (wanted.plots || wanted.report || wanted.frames) {
       render::RunVisualsInput visuals{run.record, run.metrics, scenario.source_text, {}, wanted};
       for (const auto& [label, value] : reference.summary_rows) visuals.fit_summary.push_back({label, value});
       render::writeRunVisuals(visuals, out);
     }
     out.commit();
+    if (wanted.report) result.report = folder / file::kReport;
 
     result.metrics = run.metrics;
     result.ok = true;

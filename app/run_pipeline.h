@@ -18,13 +18,13 @@ struct PipelineResult {
   std::string error;          // why it failed (diverged at ..., infeasible ..., missing file ...)
   RunMetrics metrics;
   std::filesystem::path folder;
+  std::filesystem::path report;  // folder/report.html when the run wrote one; empty otherwise
 };
 
 // One scenario end to end: load its gait profile, build the reference (fit or
-// analytic), simulate, and write the output folder (timeseries.csv,
-// metrics.json, run.json, reference.csv, scenario.rehab, and plots, report,
-// frames, motion files when the scenario asks). All files appear together or
-// not at all. Never throws for a failing scenario: the result says why.
+// analytic), simulate, and write the run folder (io/run_folder.h: the files
+// scenario.output asks for). All files appear together or not at all. Never
+// throws for a failing scenario: the result says why.
 PipelineResult runPipeline(const Scenario& scenario, const std::filesystem::path& output_folder,
                            const PipelineOptions& options);
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/model/units.h"
+#include "io/run_folder.h"
 
 namespace rehab::io {
 
@@ -66,6 +67,11 @@ std::string pressuresSto(const RunRecord& record) {
   }
   columns.push_back({"load_N", [](const RunSample& s) { return s.load_N; }});
   return storage("pressures_torques", record, false, columns);
+}
+
+void writeMotionFiles(const RunRecord& record, StagedOutput& out) {
+  out.writeText(run_folder::kMotion, motionMot(record));
+  out.writeText(run_folder::kPressures, pressuresSto(record));
 }
 
 }  // namespace rehab::io

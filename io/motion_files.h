@@ -2,6 +2,7 @@
 #include <string>
 
 #include "engine/model/run_record.h"
+#include "io/staged_output.h"
 
 namespace rehab::io {
 
@@ -21,7 +22,8 @@ namespace rehab::io {
 std::string motionMot(const RunRecord& record);
 std::string pressuresSto(const RunRecord& record);
 
-constexpr const char* kMotionFileName = "motion.mot";
-constexpr const char* kPressuresFileName = "pressures.sto";
+// The OpenSim export of a run: stages motion.mot and pressures.sto (names
+// from io/run_folder.h) through `out`; they appear when `out` commits.
+void writeMotionFiles(const RunRecord& record, StagedOutput& out);
 
 }  // namespace rehab::io

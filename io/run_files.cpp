@@ -10,6 +10,7 @@
 
 #include "engine/model/units.h"
 #include "io/joint_metric_fields.h"
+#include "io/run_folder.h"
 
 namespace rehab::io {
 
@@ -117,9 +118,15 @@ std::string metricsJson(const RunMetrics& m, const std::string& scenario_name) {
   return j.dump(2) + "\n";
 }
 
+std::string fitSummaryJson(const SummaryRows& rows) {
+  nlohmann::ordered_json summary = nlohmann::ordered_json::object();
+  for (const auto& [label, value] : rows) summary[label] = value;
+  return summary.dump(2) + "\n";
+}
+
 RunRecord readRunFolder(const std::filesystem::path& directory) {
   RunRecord record;
-  const auto run_path = directory / "run.json";
+  const auto run_path = directory / run_folder::kRun;
   try {
     const auto j = nlohmann::json::parse(readFile(run_path));
     record.scenario_name = j.at("scenario").get<std::string>();
@@ -138,7 +145,7 @@ RunRecord readRunFolder(const std::filesystem::path& directory) {
     throw std::runtime_error(run_path.string() + ": " + e.what());
   }
 
-  const auto csv_path = directory / "timeseries.csv";
+  const auto csv_path = directory / run_folder::kTimeseries;
   std::istringstream csv(readFile(csv_path));
   std::string line;
   if (!std::getline(csv, line)) throw std::runtime_error(csv_path.string() + ":1: empty file");
@@ -194,6 +201,20 @@ RunMetrics readMetricsJson(const std::filesystem::path& file) {
     throw std::runtime_error(file.string() + ": " + e.what());
   }
   return m;
+}
+
+SummaryRows readFitSummaryJson(const std::filesystem::path& file) {
+  SummaryRows rows;
+  try {
+    const auto j = nlohmann::ordered_json::parse(readFile(file));
+    if (!j.is_object()) throw std::runtime_error(file.string() + ": expected an object of \"label\": \"value\"");
+    for (const auto& [label, value] : j.items()) {
+      rows.emplace_back(label, value.is_string() ? value.get<std::string>() : value.dump());
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": " + e.what());
+  }
+  return rows;
 }
 
 }  // namespace rehab::io

@@ -1,26 +1,37 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/model/metrics.h"
 #include "engine/model/run_record.h"
 
 namespace rehab::io {
 
-// The files of one run folder:
-//   timeseries.csv  one row per control sample; the header names every column
-//                   with its unit, e.g. "hip_angle_deg"
-//   run.json        what is needed to redraw the run (geometry, Ts, name)
-//   metrics.json    SPEC section 10 metrics per joint
+// The data files of one run folder (their names and the whole folder:
+// io/run_folder.h):
+//   timeseries.csv    one row per control sample; the header names every
+//                     column with its unit, e.g. "hip_angle_deg"
+//   run.json          what is needed to redraw the run (geometry, Ts, name)
+//   metrics.json      SPEC section 10 metrics per joint
+//   fit_summary.json  the reference stage's summary: one "label": "value"
+//                     member per row, in order
 // Angles are written in degrees and pressures in kPa; readers convert back to SI.
 std::string timeseriesCsv(const RunRecord& record);
 std::string runJson(const RunRecord& record);
 std::string metricsJson(const RunMetrics& metrics, const std::string& scenario_name);
+
+using SummaryRows = std::vector<std::pair<std::string, std::string>>;  // (label, value)
+std::string fitSummaryJson(const SummaryRows& rows);
 
 // Reads a run folder written by the functions above back into a RunRecord
 // (samples from timeseries.csv, geometry from run.json). Throws
 // std::runtime_error naming the file and line of any problem.
 RunRecord readRunFolder(const std::filesystem::path& directory);
 RunMetrics readMetricsJson(const std::filesystem::path& file);
+// The rows of a fit_summary.json; a value that is not a string (edited by
+// hand) comes back as its JSON text. Throws std::runtime_error naming the file.
+SummaryRows readFitSummaryJson(const std::filesystem::path& file);
 
 }  // namespace rehab::io

@@ -140,8 +140,12 @@ std::string runReportHtml(const RunReport& r) {
 
   h += "<h2>Scenario</h2>\n<pre>" + htmlEscaped(r.scenario_text) + "</pre>\n";
   if (!r.files.empty()) {
-    h += "<h2>Files</h2>\n<ul>\n";
-    for (const std::string& f : r.files) h += "<li><a href=\"" + htmlEscaped(f) + "\">" + htmlEscaped(f) + "</a></li>\n";
+    h += "<h2>Files</h2>\n<ul class=\"files\">\n";
+    for (const ReportFile& f : r.files) {
+      h += "<li><a href=\"" + htmlEscaped(f.name) + "\">" + htmlEscaped(f.name) + "</a>";
+      if (!f.description.empty()) h += " \u2014 " + htmlEscaped(f.description);
+      h += "</li>\n";
+    }
     h += "</ul>\n";
   }
   return h + "</body>\n</html>\n";

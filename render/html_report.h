@@ -37,6 +37,12 @@ struct ReportFrame {
   std::vector<std::uint8_t> png;
 };
 
+// A file or sub-folder ("plots/") of the run folder, linked from the report.
+struct ReportFile {
+  std::string name;
+  std::string description;  // may be empty
+};
+
 struct RunReport {
   std::string title;
   std::string scenario_text;
@@ -47,7 +53,7 @@ struct RunReport {
   double sample_time_s = 0.0;
   std::vector<ReportImage> plots;
   std::vector<ReportFrame> frames;
-  std::vector<std::string> files;  // other files of the run folder, linked
+  std::vector<ReportFile> files;  // what the run folder holds besides the report, linked
 };
 
 // A single, self-contained HTML page (no script, no external resource).

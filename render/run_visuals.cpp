@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "io/motion_files.h"
+#include "io/run_folder.h"
 #include "render/batch_plots.h"
 #include "render/frame_renderer.h"
 #include "render/frame_sequence.h"
@@ -24,7 +24,6 @@ constexpr int kStripWidth_px = 480, kStripHeight_px = 360;
 std::string bytesAsText(const std::vector<std::uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
 
 void stageBytes(io::StagedOutput& out, VisualsSummary& summary, const std::string& name, const std::string& bytes) {
-  fs::create_directories((out.directory() / name).parent_path());
   out.writeText(name, bytes);
   summary.files.push_back(name);
 }
@@ -37,8 +36,9 @@ std::vector<ReportImage> writeFigures(const std::vector<NamedFigure>& figures, i
     ReportImage image;
     image.caption = f.caption;
     image.png = figurePng(f.figure);
-    image.svg_link = "plots/" + f.name + ".svg";
-    stageBytes(out, summary, "plots/" + f.name + ".png", bytesAsText(image.png));
+    const std::string stem = std::string(io::run_folder::kPlots) + f.name;
+    image.svg_link = stem + ".svg";
+    stageBytes(out, summary, stem + ".png", bytesAsText(image.png));
     stageBytes(out, summary, image.svg_link, figureSvg(f.figure));
     images.push_back(std::move(image));
   }
@@ -57,14 +57,14 @@ void writeFrames(const RunVisualsInput& in, io::StagedOutput& out, VisualsSummar
   char name[48];
   for (std::size_t k = 0; k < indices.size(); ++k) {
     const Image& frame = renderer.render(in.record.samples[indices[k]]);
-    std::snprintf(name, sizeof name, "frames/frame_%05zu.png", k);
-    stageBytes(out, summary, name, bytesAsText(encodePng(frame)));
+    std::snprintf(name, sizeof name, "frame_%05zu.png", k);
+    stageBytes(out, summary, io::run_folder::kFrames + std::string(name), bytesAsText(encodePng(frame)));
     movie.addFrame(frame);
   }
   summary.frame_count = indices.size();
   if (movie.ok() && movie.finish() && fs::exists(movie_tmp)) {
-    fs::rename(movie_tmp, out.stage("movie.mp4"));
-    summary.files.push_back("movie.mp4");
+    fs::rename(movie_tmp, out.stage(io::run_folder::kMovie));
+    summary.files.push_back(io::run_folder::kMovie);
     summary.movie = true;
   } else {
     std::error_code ignored;
@@ -87,10 +87,6 @@ VisualsSummary writeRunVisuals(const RunVisualsInput& in, io::StagedOutput& out)
   if (in.record.samples.empty()) throw std::runtime_error("the run has no samples to draw");
   VisualsSummary summary;
   const OutputSettings& o = in.output;
-  if (o.motion) {
-    stageBytes(out, summary, io::kMotionFileName, io::motionMot(in.record));
-    stageBytes(out, summary, io::kPressuresFileName, io::pressuresSto(in.record));
-  }
   std::vector<ReportImage> plots;
   if (o.plots || o.report) {
     const std::vector<NamedFigure> figures = runFigures(in.record, in.metrics);
@@ -112,17 +108,15 @@ VisualsSummary writeRunVisuals(const RunVisualsInput& in, io::StagedOutput& out)
     report.sample_time_s = in.record.sample_time_s;
     report.plots = std::move(plots);
     report.frames = frameStrip(in.record);
-    // The run's other files, written by the pipeline through the same
-    // staged output (still ".partial" now) or already in the folder.
-    for (const char* f : {"timeseries.csv", "metrics.json", "run.json", "reference.csv", "scenario.rehab"}) {
-      const fs::path final_path = out.directory() / f;
-      if (fs::exists(final_path) || fs::exists(final_path.string() + ".partial")) report.files.push_back(f);
+    // What the folder holds once `out` commits: the files staged so far
+    // (the report is staged last) and those already there. The report
+    // does not list itself.
+    for (const std::string& f : io::runFolderListing(out)) {
+      if (f == io::run_folder::kReport) continue;
+      const io::RunFolderEntry* entry = io::findRunFolderEntry(f);
+      report.files.push_back({f, entry ? entry->holds : ""});
     }
-    for (const std::string& f : summary.files) {
-      if (f.rfind("frames/", 0) != 0 && f.rfind("plots/", 0) != 0) report.files.push_back(f);
-    }
-    if (summary.frame_count > 0) report.files.push_back("frames/");
-    stageBytes(out, summary, "report.html", runReportHtml(report));
+    stageBytes(out, summary, io::run_folder::kReport, runReportHtml(report));
   }
   return summary;
 }
@@ -134,7 +128,7 @@ VisualsSummary writeBatchVisuals(const BatchVisualsInput& in, io::StagedOutput& 
   report.batch_text = in.batch_text;
   report.runs = in.runs;
   if (!in.runs.empty()) report.plots = writeFigures(batchFigures(in.runs), out, summary);
-  stageBytes(out, summary, "report.html", batchReportHtml(report));
+  stageBytes(out, summary, io::run_folder::kReport, batchReportHtml(report));  // same name as a run's report
   return summary;
 }
 

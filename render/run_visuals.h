@@ -17,7 +17,7 @@ struct RunVisualsInput {
   RunMetrics metrics;                     // the same values as metrics.json
   std::string scenario_text;              // shown verbatim in the report
   std::vector<FitSummaryRow> fit_summary; // may be empty
-  OutputSettings output;                  // uses motion, plots, report, frames and the frame size / rate
+  OutputSettings output;                  // uses plots, report, frames and the frame size / rate
 };
 
 struct VisualsSummary {
@@ -27,13 +27,14 @@ struct VisualsSummary {
 };
 
 // Writes, through `out` (nothing appears before out.commit()), what
-// `in.output` asks for:
-//   motion        motion.mot, pressures.sto (io/motion_files.h)
+// `in.output` asks for (the OpenSim files are io's: io/motion_files.h):
 //   plots         plots/<name>.png and .svg (render/run_plots.h)
 //   frames        frames/frame_00000.png ... at frame_rate_Hz and the frame
 //                 size; movie.mp4 too when ffmpeg is on PATH
 //   report        report.html: self-contained, with the plots and a strip
-//                 of six frames embedded
+//                 of six frames embedded, and a list of the files the folder
+//                 holds (io::runFolderListing: staged through `out` before
+//                 this call, or already there)
 // Throws std::runtime_error when the record has no samples or a file cannot
 // be written, std::invalid_argument for a bad frame size or rate.
 VisualsSummary writeRunVisuals(const RunVisualsInput& in, io::StagedOutput& out);

@@ -2,7 +2,10 @@
 // writes it.
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "app/commands.h"
+#include "render/html_report.h"
 #include "render/png_codec.h"
 #include "tests/render/run_folder_fixture.h"
 
@@ -36,6 +39,48 @@ TEST(RenderCommand, DrawsPlotsFramesAndReportOfARunFolder) {
   EXPECT_FALSE(fs::exists(scratch.path() / "frames" / "frame_00009.png"));
   EXPECT_FALSE(fs::exists(scratch.path() / "motion.mot"));  // only with --motion
   EXPECT_NE(testing::readText(scratch.path() / "report.html").find("scenario &quot;cli&quot;"), std::string::npos);
+}
+
+// The fit summary the run wrote (fit_summary.json) is read back into the
+// report, row by row in the file's order; without the file, the report says so.
+TEST(RenderCommand, ShowsTheFitSummaryOfTheFolder) {
+  testing::ScratchFolder scratch;
+  const RunRecord r = testing::syntheticRun(1.0);
+  testing::writeRunFolder(scratch.path(), r, testing::syntheticMetrics(r));
+  ASSERT_EQ(runRender({scratch.path().string(), "--report"}), kExitOk);
+  EXPECT_NE(testing::readText(scratch.path() / "report.html").find("No fit summary"), std::string::npos);
+
+  const io::SummaryRows rows = {{"status", "feasible (Ipopt: 31 iterations)"}, {"hip torque used", "41.2 %"},
+                                {"knee <peak>", "0.62 of 80 %"}};
+  {
+    io::StagedOutput out(scratch.path());
+    out.writeText(io::run_folder::kFitSummary, io::fitSummaryJson(rows));
+    out.commit();
+  }
+  ASSERT_EQ(runRender({scratch.path().string(), "--report"}), kExitOk);
+  const std::string html = testing::readText(scratch.path() / "report.html");
+  EXPECT_EQ(html.find("No fit summary"), std::string::npos);
+  std::size_t previous = 0;
+  for (const auto& [label, value] : rows) {
+    const std::string row = "<tr><th>" + render::htmlEscaped(label) + "</th><td>" + render::htmlEscaped(value) + "</td></tr>";
+    const std::size_t at = html.find(row);
+    ASSERT_NE(at, std::string::npos) << row;
+    EXPECT_GT(at, previous) << "rows out of order: " << row;
+    previous = at;
+  }
+}
+
+// A fit_summary.json that is not JSON: an error naming it, and no report.
+TEST(RenderCommand, ABrokenFitSummaryIsAnErrorNamingIt) {
+  testing::ScratchFolder scratch;
+  const RunRecord r = testing::syntheticRun(1.0);
+  testing::writeRunFolder(scratch.path(), r, testing::syntheticMetrics(r));
+  { std::ofstream(scratch.path() / "fit_summary.json") << "{\"status\": "; }
+  ::testing::internal::CaptureStderr();
+  EXPECT_EQ(runRender({scratch.path().string()}), kExitFailure);
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("fit_summary.json"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(scratch.path() / "report.html"));
 }
 
 TEST(RenderCommand, OnlyWhatTheFlagsAsk) {

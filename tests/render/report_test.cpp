@@ -2,10 +2,13 @@
 // self-contained, and nothing appears before the staged output commits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "io/motion_files.h"
 #include "render/html_report.h"
 #include "render/png_codec.h"
 #include "render/run_visuals.h"
@@ -40,6 +43,20 @@ std::vector<std::string> embeddedPngs(const std::string& html) {
     payloads.push_back(html.substr(at, end - at));
   }
   return payloads;
+}
+
+// The links of the report's file list (<ul class="files">), in order.
+std::vector<std::string> listedFiles(const std::string& html) {
+  std::vector<std::string> files;
+  const std::size_t start = html.find("<ul class=\"files\">");
+  if (start == std::string::npos) return files;
+  const std::size_t end = html.find("</ul>", start);
+  const std::string marker = "<li><a href=\"";
+  for (std::size_t at = html.find(marker, start); at < end; at = html.find(marker, at)) {
+    at += marker.size();
+    files.push_back(html.substr(at, html.find('"', at) - at));
+  }
+  return files;
 }
 
 RunVisualsInput reportInput(const RunRecord& r, const RunMetrics& m) {
@@ -127,25 +144,62 @@ TEST(RunReport, IsSelfContainedAndShowsTextPlotsAndFrames) {
   EXPECT_EQ(html.find("href=\"metrics.json\""), std::string::npos);  // not written in this test
 }
 
+// The report lists what the folder holds once committed: the files written
+// through the same staged output before it (the run's data, the OpenSim
+// files, plots, frames), those already there (even unknown to the run folder
+// description), not hidden or partial files, and not itself.
+TEST(RunReport, ListsExactlyTheFilesOfTheFolder) {
+  testing::ScratchFolder scratch;
+  const RunRecord r = testing::syntheticRun(1.0);
+  testing::writeRunFolder(scratch.path(), r, testing::syntheticMetrics(r), "scenario \"x\" {}\n");
+  { std::ofstream(scratch.path() / "notes.txt") << "written by hand\n"; }
+  { std::ofstream(scratch.path() / ".hidden") << "not listed\n"; }
+  { std::ofstream(scratch.path() / "stale.csv.partial") << "an interrupted writer's\n"; }
+  RunVisualsInput in = reportInput(r, testing::syntheticMetrics(r));
+  in.output.frames = true;
+  in.output.frame_rate_Hz = 2.0;
+  {
+    io::StagedOutput out(scratch.path());
+    io::writeMotionFiles(r, out);
+    writeRunVisuals(in, out);
+    out.commit();
+  }
+  fs::remove(scratch.path() / "stale.csv.partial");
+  std::vector<std::string> expected = testing::folderEntries(scratch.path());
+  expected.erase(std::find(expected.begin(), expected.end(), "report.html"));
+  std::vector<std::string> listed = listedFiles(testing::readText(scratch.path() / "report.html"));
+  // In the run folder's order: the known entries first, then the others.
+  const std::vector<std::string> known_first = {"timeseries.csv", "metrics.json", "run.json", "scenario.rehab"};
+  ASSERT_GE(listed.size(), known_first.size());
+  EXPECT_TRUE(std::equal(known_first.begin(), known_first.end(), listed.begin()));
+  EXPECT_EQ(listed.back(), "notes.txt");
+  std::sort(listed.begin(), listed.end());
+  EXPECT_EQ(listed, expected);
+  for (const char* f : {"plots/", "frames/", "motion.mot", "pressures.sto"}) {
+    EXPECT_NE(std::find(listed.begin(), listed.end(), f), listed.end()) << f;
+  }
+}
+
 TEST(RunVisuals, NothingAppearsWithoutCommit) {
   testing::ScratchFolder scratch;
   const RunRecord r = testing::syntheticRun(1.0);
   RunVisualsInput in = reportInput(r, testing::syntheticMetrics(r));
   in.output.frames = true;
-  in.output.motion = true;
   in.output.frame_rate_Hz = 5.0;
   {
     io::StagedOutput out(scratch.path());
+    io::writeMotionFiles(r, out);
     const VisualsSummary s = writeRunVisuals(in, out);
     EXPECT_EQ(s.frame_count, 6u);  // 0, 0.2, ..., 1.0 s
     EXPECT_FALSE(fs::exists(scratch.path() / "report.html"));
   }
-  for (const auto& entry : fs::recursive_directory_iterator(scratch.path())) {
-    EXPECT_TRUE(entry.is_directory()) << entry.path() << " left behind";
-  }
+  // Not even the sub-folders made for the staged files.
+  EXPECT_TRUE(fs::is_empty(scratch.path())) << testing::folderEntries(scratch.path()).front() << " left behind";
 }
 
-TEST(RunVisuals, WritesFramesAtTheRequestedSizeAndMotionFiles) {
+// Render only draws: the OpenSim export is io's (io::writeMotionFiles), so
+// output.motion does not make render write motion files.
+TEST(RunVisuals, WritesFramesAtTheRequestedSizeAndNoMotionFiles) {
   testing::ScratchFolder scratch;
   const RunRecord r = testing::syntheticRun(2.0);
   RunVisualsInput in;
@@ -168,8 +222,8 @@ TEST(RunVisuals, WritesFramesAtTheRequestedSizeAndMotionFiles) {
     EXPECT_EQ(im.height, 150);
   }
   EXPECT_FALSE(fs::exists(scratch.path() / "frames" / "frame_00005.png"));
-  EXPECT_TRUE(fs::exists(scratch.path() / "motion.mot"));
-  EXPECT_TRUE(fs::exists(scratch.path() / "pressures.sto"));
+  EXPECT_FALSE(fs::exists(scratch.path() / "motion.mot"));
+  EXPECT_FALSE(fs::exists(scratch.path() / "pressures.sto"));
   EXPECT_FALSE(fs::exists(scratch.path() / "report.html"));
   EXPECT_FALSE(fs::exists(scratch.path() / ".movie.mp4.encoding"));
   EXPECT_EQ(fs::exists(scratch.path() / "movie.mp4"), s.movie);

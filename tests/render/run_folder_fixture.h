@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "io/run_files.h"
+#include "io/run_folder.h"
 #include "io/staged_output.h"
 #include "tests/render/synthetic_run.h"
 
@@ -36,12 +39,26 @@ class ScratchFolder {
 
 inline void writeRunFolder(const std::filesystem::path& folder, const RunRecord& record, const RunMetrics& metrics,
                            const std::string& scenario_text = "") {
+  namespace file = io::run_folder;
   io::StagedOutput out(folder);
-  out.writeText("timeseries.csv", io::timeseriesCsv(record));
-  out.writeText("run.json", io::runJson(record));
-  out.writeText("metrics.json", io::metricsJson(metrics, record.scenario_name));
-  if (!scenario_text.empty()) out.writeText("scenario.rehab", scenario_text);
+  out.writeText(file::kTimeseries, io::timeseriesCsv(record));
+  out.writeText(file::kRun, io::runJson(record));
+  out.writeText(file::kMetrics, io::metricsJson(metrics, record.scenario_name));
+  if (!scenario_text.empty()) out.writeText(file::kScenario, scenario_text);
   out.commit();
+}
+
+// The top-level entries of a folder as the run folder names them ("plots/"
+// for a sub-folder), sorted, without hidden files.
+inline std::vector<std::string> folderEntries(const std::filesystem::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name[0] == '.') continue;
+    names.push_back(entry.is_directory() ? name + "/" : name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 inline std::string readText(const std::filesystem::path& file) {
