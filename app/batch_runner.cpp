@@ -14,6 +14,7 @@
 #include "app/metrics_table.h"
 #include "app/run_pipeline.h"
 #include "io/run_files.h"
+#include "io/run_folder.h"
 #include "io/staged_output.h"
 #include "render/run_visuals.h"
 
@@ -42,9 +43,10 @@ io::BatchRow rowOf(const PlannedRun& run) {
 // all of a run's files at once. Its metrics come back from that file.
 bool readCompleteRun(const fs::path& folder, io::BatchRow& row) {
   std::error_code ec;
-  if (!fs::is_regular_file(folder / "metrics.json", ec)) return false;
+  const fs::path metrics = folder / io::run_folder::kMetrics;
+  if (!fs::is_regular_file(metrics, ec)) return false;
   try {
-    row.metrics = io::readMetricsJson(folder / "metrics.json");
+    row.metrics = io::readMetricsJson(metrics);
   } catch (const std::exception&) {
     return false;  // unreadable: run it again
   }
@@ -100,6 +102,22 @@ std::vector<std::size_t> longestFirst(const std::vector<const PlannedRun*>& runs
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return samples[a] > samples[b]; });
   return order;
+}
+
+// A batch writes each run to OUT/<file stem>/<run id>/: a scenario's
+// output.directory (meant for `rehabsim run`) would send every run of a sweep
+// to the same folder, so the batch ignores it, and says so once per file.
+std::string ignoredOutputDirectories(const BatchPlan& plan, const std::string& output_folder) {
+  std::string text;
+  std::string warned;
+  for (const PlannedRun& run : plan.runs) {
+    if (!run.scenario || run.scenario->output.directory.empty()) continue;
+    if (warned.find(run.file + "\n") != std::string::npos) continue;
+    warned += run.file + "\n";
+    text += run.file + ": warning: output.directory is ignored by `rehabsim batch`: its runs are written to " +
+            (fs::path(output_folder) / run.stem).generic_string() + "/<run>/ (set -o for the batch)\n";
+  }
+  return text;
 }
 
 }  // namespace
@@ -164,7 +182,7 @@ render::BatchVisualsInput batchVisuals(const io::BatchSummary& summary, const st
     // Single files (no sweep): each file is its own condition.
     if (run.condition.empty() && run.controller.empty()) run.condition = fs::path(row.file).stem().string();
     run.metrics = row.metrics;
-    const fs::path report = fs::path(row.file).stem() / row.run_id / "report.html";
+    const fs::path report = fs::path(row.file).stem() / row.run_id / io::run_folder::kReport;
     if (fs::exists(fs::path(output_folder) / report)) run.report_link = report.generic_string();
     in.runs.push_back(run);
   }
@@ -201,6 +219,7 @@ int runBatch(const BatchOptions& options, std::ostream& out, std::ostream& err) 
   }
   const BatchPlan plan = planBatch(files.files, options.overrides);
   err << plan.diagnostics;
+  err << ignoredOutputDirectories(plan, options.output);
 
   std::vector<const PlannedRun*> mine;
   for (const PlannedRun& run : plan.runs) {

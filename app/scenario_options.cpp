@@ -52,6 +52,7 @@ ScenarioLoad loadScenario(const ScenarioOptions& o) {
   ScenarioLoad result;
   dsl::LoadOptions options;
   options.overrides = o.sets;
+  options.output_defaults = o.output_defaults;
   if (!shortcutOverrides(o, options.overrides, result.error)) return result;
   const dsl::LoadResult loaded =
       o.file.empty() ? dsl::loadScenarioText(dsl::embeddedDefaultScenario(), dsl::kEmbeddedDefaultName,

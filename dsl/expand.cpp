@@ -64,9 +64,10 @@ void appendNew(Diagnostics& to, const Diagnostics& from, std::set<std::string>& 
 }  // namespace
 
 std::vector<ScenarioRun> expandRuns(const Document& doc, const std::vector<Assignment>& overrides,
-                                    Diagnostics& diagnostics) {
+                                    const OutputSettings& output_defaults, Diagnostics& diagnostics) {
   const KeyTable& keys = KeyTable::instance();
   RunState base;
+  base.scenario.output = output_defaults;
   base.scenario.name = doc.name;
   base.scenario.source_text = doc.source_text;
   Diagnostics base_diagnostics;

@@ -547,8 +547,18 @@ void referenceKeys(Builder& b) {
 }
 
 void outputKeys(Builder& b) {
+  // Relative to the folder of the file it is written in (the current folder
+  // for --set), as gait.file; `rehabsim run` writes there unless -o is given.
   b.add("output.directory", [](KeyContext& c) {
-    if (auto v = c.read.text(c.value())) c.state.scenario.output.directory = *v;
+    auto v = c.read.text(c.value());
+    if (!v) return;
+    if (v->empty()) {
+      c.read.error(c.value().location, "'" + c.read.key() + "' needs a folder name");
+      return;
+    }
+    std::error_code ec;
+    c.state.scenario.output.directory =
+        std::filesystem::absolute(c.assignment.directory / *v, ec).lexically_normal().string();
   });
   struct Flag {
     const char* name;

@@ -98,7 +98,7 @@ LoadResult load(const std::string& text, const std::string& display, const fs::p
   const Document doc = flattenScenario(text, display, path, reader, diagnostics, result.sources);
   const std::vector<Assignment> overrides = parseOverrides(options.overrides, diagnostics, result.sources);
   const bool syntax_ok = !diagnostics.hasErrors();
-  result.runs = expandRuns(doc, overrides, diagnostics);
+  result.runs = expandRuns(doc, overrides, options.output_defaults, diagnostics);
   if (!syntax_ok) {
     for (ScenarioRun& run : result.runs) run.valid = false;
   }

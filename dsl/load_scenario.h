@@ -37,6 +37,10 @@ struct LoadOptions {
   std::vector<std::string> overrides;
   // Reads a file (the scenario and its includes); default: the file system.
   std::function<std::optional<std::string>(const std::filesystem::path&)> read_file;
+  // The output settings every run starts from; the file's `output` section
+  // and the overrides amend them. A command that writes more by default than
+  // the engine's OutputSettings (`rehabsim run`: the report) sets them here.
+  OutputSettings output_defaults;
 };
 
 struct LoadResult {

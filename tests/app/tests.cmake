@@ -15,4 +15,8 @@ if(TARGET rehabsim)
   # The default scenario end to end, short: prints the metrics table.
   add_test(NAME app_run_default_short COMMAND rehabsim run --duration 1 -q -o ${CMAKE_BINARY_DIR}/app_run_default)
   set_tests_properties(app_run_default_short PROPERTIES PASS_REGULAR_EXPRESSION "knee +[0-9]+\\.[0-9]+")
+  # The run's report is written by default and its path is the last line.
+  add_test(NAME app_run_prints_report_last COMMAND rehabsim run --duration 0.5 -o ${CMAKE_BINARY_DIR}/app_run_report)
+  set_tests_properties(app_run_prints_report_last PROPERTIES
+    PASS_REGULAR_EXPRESSION "\nreport: [^\n]*app_run_report/report\\.html\n$")
 endif()
