@@ -19,7 +19,10 @@ fs::path partialPath(const fs::path& directory, const std::string& file_name) {
 
 }  // namespace
 
-StagedOutput::StagedOutput(fs::path directory) : directory_(std::move(directory)) {}
+StagedOutput::StagedOutput(fs::path directory) : directory_(std::move(directory)) {
+  // "out/run/" -> "out/run", so that stage() recognises the folder itself.
+  if (directory_.has_parent_path() && !directory_.has_filename()) directory_ = directory_.parent_path();
+}
 
 StagedOutput::~StagedOutput() {
   if (committed_) return;
@@ -32,12 +35,14 @@ StagedOutput::~StagedOutput() {
 
 fs::path StagedOutput::stage(const std::string& file_name) {
   const fs::path path = partialPath(directory_, file_name);
-  // Remember each folder this call creates, so that an abandoned output
-  // leaves the folder as it found it.
+  // Remember each folder this call creates at or below directory_, so that
+  // an abandoned output leaves the folder as it found it. Folders above it
+  // are never removed: they may be shared (a batch's runs write to
+  // OUT/<file>/<run>/ in parallel) and another output may be filling them.
   std::vector<fs::path> missing;
   for (fs::path p = path.parent_path(); !p.empty() && !fs::exists(p); p = p.parent_path()) {
     missing.push_back(p);
-    if (p == p.parent_path()) break;
+    if (p == directory_ || p == p.parent_path()) break;
   }
   fs::create_directories(path.parent_path());
   created_folders_.insert(created_folders_.end(), missing.rbegin(), missing.rend());

@@ -91,6 +91,20 @@ TEST(StagedOutput, AnAbandonedOutputLeavesTheFolderAsItFoundIt) {
   EXPECT_FALSE(fs::exists(scratch.path() / "new"));
 }
 
+// Folders above the output's own are left alone, even when it created them:
+// the runs of a batch share OUT/<file>/ and write to it in parallel.
+TEST(StagedOutput, AnAbandonedOutputKeepsTheFoldersAboveItsOwn) {
+  Scratch scratch;
+  for (const char* own : {"run", "run/"}) {
+    {
+      StagedOutput out(scratch.path() / "batch" / "file" / own);
+      out.writeText("plots/a.svg", "<svg/>");
+    }
+    EXPECT_FALSE(fs::exists(scratch.path() / "batch" / "file" / "run")) << own;
+    EXPECT_TRUE(fs::is_directory(scratch.path() / "batch" / "file")) << own;
+  }
+}
+
 TEST(RunFolder, ListingJoinsStagedAndPresentFilesInTheFoldersOrder) {
   Scratch scratch;
   touch(scratch.path() / "metrics.json");
