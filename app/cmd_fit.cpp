@@ -14,6 +14,7 @@
 #include "app/reference_stage.h"
 #include "app/scenario_options.h"
 #include "io/gait_loader.h"
+#include "io/run_folder.h"
 #include "io/staged_output.h"
 
 namespace rehab::app {
@@ -63,7 +64,8 @@ int runFit(const FitOptions& o) {
     io::StagedOutput out(o.output);
     writeReferenceFiles(scenario, stage, out);
     out.commit();
-    std::cout << "wrote " << (std::filesystem::path(o.output) / "reference.csv").string() << ", fit_summary.json\n";
+    std::cout << "wrote " << (std::filesystem::path(o.output) / io::run_folder::kReference).string() << ", "
+              << io::run_folder::kFitSummary << "\n";
   }
   return kExitOk;
 }
