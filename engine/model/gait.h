@@ -16,6 +16,14 @@ struct GaitProfile {
   std::vector<double> knee_flexion_deg;  // flexion positive here; the mapping makes it negative
 };
 
+// Where the range a joint's gait is mapped onto comes from (SPEC section 8,
+// dsl/KEYS.md `gait.hip.range`, `gait.knee.range`).
+enum class GaitRangeSource {
+  Default,   // Recorded for a gait file (profile_file set), Given for a built-in profile
+  Given,     // GaitSpec::range (the paper's ranges unless the scenario sets one)
+  Recorded,  // the profile's own extremes (recordedRange): the gait as recorded, not rescaled
+};
+
 // What the scenario asks of the gait (SPEC section 8).
 struct GaitSpec {
   std::string profile = "opensim_subject01";  // a built-in name or a file path
@@ -26,7 +34,23 @@ struct GaitSpec {
   double cycles = 3.0;
   PerJoint<AngleRange> range{{units::deg(-13.5), units::deg(16.5)},   // paper section 4
                              {units::deg(-40.0), units::deg(0.0)}};
+  PerJoint<GaitRangeSource> range_source{GaitRangeSource::Default, GaitRangeSource::Default};
   double period_s() const { return 1.0 / frequency_Hz; }
+  // Whether joint j's profile is tracked at its recorded range rather than
+  // rescaled onto `range` (Recorded, or Default with a gait file).
+  bool tracksRecordedRange(Joint j) const;
 };
+
+// The extremes of a profile over its samples with 0 <= percent < 100 (those
+// the mapping uses, engine/reference/gait_mapping.h), in the joint angles of
+// SPEC section 1: hip [min, max] of the hip flexion; knee [-max, -min] of the
+// knee flexion (knee flexion is negative). Throws std::invalid_argument when
+// the profile has no such sample or its joint columns are shorter than its
+// cycle axis.
+PerJoint<AngleRange> recordedRange(const GaitProfile& profile);
+
+// The ranges the profile is mapped onto: recordedRange for the joints that
+// track it (GaitSpec::tracksRecordedRange), gait.range for the others.
+PerJoint<AngleRange> trackedRange(const GaitSpec& gait, const GaitProfile& profile);
 
 }  // namespace rehab

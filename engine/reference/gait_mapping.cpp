@@ -34,6 +34,7 @@ GaitSamples mapGaitProfile(const GaitProfile& profile, const GaitSpec& gait) {
     if (percent >= 0.0 && percent < 100.0) used.push_back(i);
   }
   if (used.size() < 4) throw std::invalid_argument("gait profile '" + profile.name + "' has fewer than 4 samples in 0..100 %");
+  const PerJoint<AngleRange> range = trackedRange(gait, profile);
   for (Joint j : kJoints) {
     const std::vector<double>& x = j == Joint::Hip ? profile.hip_flexion_deg : profile.knee_flexion_deg;
     double x_min = x[used.front()], x_max = x[used.front()];
@@ -44,7 +45,7 @@ GaitSamples mapGaitProfile(const GaitProfile& profile, const GaitSpec& gait) {
     if (!(x_max > x_min)) {
       throw std::invalid_argument("gait profile '" + profile.name + "': the " + name(j) + " angle is constant");
     }
-    const AngleRange& r = gait.range[j];
+    const AngleRange& r = range[j];
     for (size_t i : used) {
       const double s = (x[i] - x_min) / (x_max - x_min);
       out.angle_rad[j].push_back(j == Joint::Hip ? r.min_rad + s * r.span_rad() : r.max_rad - s * r.span_rad());

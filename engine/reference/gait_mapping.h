@@ -15,11 +15,14 @@ struct GaitSamples {
   PerJoint<std::vector<double>> angle_rad;
 };
 
-// Linear map of the profile onto the ranges, stretched to the gait frequency:
+// Linear map of the profile onto the ranges of trackedRange(gait, profile)
+// (engine/model/gait.h), stretched to the gait frequency:
 //   hip:  th = min + (x - x_min) / (x_max - x_min) * span      (flexion up)
 //   knee: th = max - (x - x_min) / (x_max - x_min) * span      (knee flexion negative)
 // with x the profile's flexion angle and x_min, x_max its extremes over the
-// cycle; t = percent / 100 / f. Only samples with percent < 100 are used: the
+// cycle; t = percent / 100 / f. On a recorded range (min, max = x_min, x_max
+// for the hip, -x_max, -x_min for the knee) this is th = x and th = -x: the
+// gait as recorded, in SPEC section 1's signs. Only samples with percent < 100 are used: the
 // 100 % row is the next heel strike, and the fit is periodic. Throws
 // std::invalid_argument when the profile is unusable (a joint missing or
 // constant, fewer than 4 samples, sizes that differ).
