@@ -129,26 +129,37 @@ GaitTable parseGaitCsv(const std::string& text, const std::string& file_label) {
 GaitTable parseGaitMot(const std::string& text, const std::string& file_label) {
   GaitTable table;
   table.file = file_label;
-  table.angles_in_degrees = false;  // OpenSim Storage's default without an inDegrees line
   const std::vector<std::string> lines = splitLines(text);
   size_t end = 0;
   bool found_end = false;
+  bool versioned = false;       // a "version=" line: the OpenSim Storage header
+  int degrees_stated = -1;      // inDegrees / "Angles are in ..." line: 1 degrees, 0 radians
   for (; end < lines.size(); ++end) {
     const std::string line = trim(lines[end]);
     if (lower(line) == "endheader") {
       found_end = true;
       break;
     }
+    if (lower(line) == "angles are in degrees.") degrees_stated = 1;
+    if (lower(line) == "angles are in radians.") degrees_stated = 0;
     const size_t equals = line.find('=');
-    if (equals != std::string::npos && lower(trim(line.substr(0, equals))) == "indegrees") {
+    if (equals == std::string::npos) continue;
+    const std::string key = lower(trim(line.substr(0, equals)));
+    if (key == "version") versioned = true;
+    if (key == "indegrees") {
       const std::string value = lower(trim(line.substr(equals + 1)));
       if (value != "yes" && value != "no") {
         throw GaitFileError(file_label, static_cast<int>(end) + 1, "inDegrees must be yes or no, not '" + value + "'");
       }
-      table.angles_in_degrees = value == "yes";
+      degrees_stated = value == "yes" ? 1 : 0;
     }
   }
   if (!found_end) throw GaitFileError(file_label, static_cast<int>(lines.size()), "no 'endheader' line");
+  // Unstated units, as OpenSim's Storage reads them (Storage.cpp, "Motion
+  // files from SIMM are in degrees"): a .mot with an old-style (SIMM) header,
+  // without a version line, is in degrees; anything else in radians.
+  const bool mot = lower(std::filesystem::path(file_label).extension().string()) == ".mot";
+  table.angles_in_degrees = degrees_stated >= 0 ? degrees_stated == 1 : (!versioned && mot);
   size_t names = end + 1;
   while (names < lines.size() && trim(lines[names]).empty()) ++names;
   const bool tabs = names < lines.size() && lines[names].find('\t') != std::string::npos;

@@ -37,10 +37,15 @@ struct GaitTable {
 // columns (comma-separated), every further line has one number per column.
 GaitTable parseGaitCsv(const std::string& text, const std::string& file_label);
 
-// OpenSim .mot/.sto: header lines up to a line "endheader" (an
-// "inDegrees=yes|no" line among them; absent means no, as OpenSim's Storage
-// reads it), then a line of column names and the rows. Columns are separated
-// by tabs, or by any whitespace when the names line has no tab.
+// OpenSim .mot/.sto: header lines up to a line "endheader", then a line of
+// column names and the rows. Columns are separated by tabs, or by any
+// whitespace when the names line has no tab. Angle units: an
+// "inDegrees=yes|no" (or "Angles are in degrees." / "... radians.") header
+// line says; without one, as OpenSim's Storage reads it, a .mot file (by
+// file_label's extension) with an old-style SIMM header (no "version=" line,
+// e.g. "name ...", "datacolumns N", "datarows N", "range a b") is in degrees,
+// any other file in radians. (OpenSim also takes an old-style .mot as degrees
+// when it says inDegrees=no; here the stated unit wins.)
 GaitTable parseGaitMot(const std::string& text, const std::string& file_label);
 
 // Reads a file and parses it by extension: .mot and .sto as OpenSim files,

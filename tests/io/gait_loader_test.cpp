@@ -43,6 +43,31 @@ TEST(GaitLoader, ConvertsRadiansOfAStoAndSplitsOnSpaces) {
   EXPECT_NEAR(p.knee_flexion_deg[2], 0.9 * units::kRadToDeg, 1e-12);
 }
 
+// An old-style (SIMM) .mot header, without "version=" and "inDegrees", as
+// in OpenSim's older example motions: in degrees, as OpenSim reads it.
+TEST(GaitLoader, AnOldStyleMotHeaderIsInDegrees) {
+  const GaitProfile p = loadGaitProfileFile(kData + "gait_crouch_old_header.mot", {});
+  ASSERT_EQ(p.cycle_percent.size(), 51u);
+  EXPECT_DOUBLE_EQ(p.cycle_percent[25], 50.0);
+  EXPECT_DOUBLE_EQ(p.hip_flexion_deg[0], 43.0);
+  EXPECT_DOUBLE_EQ(p.hip_flexion_deg[25], 14.0);
+  EXPECT_DOUBLE_EQ(p.knee_flexion_deg[35], 60.2);  // -knee_angle_r
+  EXPECT_DOUBLE_EQ(p.knee_flexion_deg[10], 5.1);
+}
+
+TEST(GaitLoader, MotAngleUnitsFollowTheHeader) {
+  const std::string old_style = "name walk\ndatacolumns 2\ndatarows 1\nendheader\ntime hip\n0 1\n";
+  EXPECT_TRUE(parseGaitMot(old_style, "walk.mot").angles_in_degrees);
+  EXPECT_FALSE(parseGaitMot(old_style, "walk.sto").angles_in_degrees);  // a Storage file: radians
+  const std::string versioned = "walk\nversion=1\nendheader\ntime hip\n0 1\n";
+  EXPECT_FALSE(parseGaitMot(versioned, "walk.mot").angles_in_degrees);  // OpenSim's default
+  // A stated unit wins.
+  EXPECT_FALSE(parseGaitMot("walk\ninDegrees=no\nendheader\ntime hip\n0 1\n", "walk.mot").angles_in_degrees);
+  EXPECT_TRUE(parseGaitMot("walk\nversion=1\ninDegrees=yes\nendheader\ntime hip\n0 1\n", "w.sto").angles_in_degrees);
+  EXPECT_TRUE(parseGaitMot("walk\nversion=1\nAngles are in degrees.\nendheader\ntime hip\n0 1\n", "w.sto")
+                  .angles_in_degrees);
+}
+
 TEST(GaitLoader, ChoosesOtherColumnsByName) {
   const GaitProfile p = loadGaitProfileFile(kData + "gait_good.mot", {"pelvis_tilt", "knee_angle_r"});
   EXPECT_DOUBLE_EQ(p.hip_flexion_deg[0], 1.0);
