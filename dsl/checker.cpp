@@ -200,6 +200,19 @@ void checkGaitFile(RunState& s, const SourceLocation& fallback, Diagnostics& d) 
   }
 }
 
+// `range = recorded` takes the range from the gait profile, which an
+// analytic reference does not read.
+void checkRecordedRange(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
+  if (s.scenario.reference.source != ReferenceSource::Analytic) return;
+  for (Joint j : kJoints) {
+    if (s.scenario.gait.range_source[j] != GaitRangeSource::Recorded) continue;
+    const std::string key = std::string("gait.") + name(j) + ".range";
+    d.error(placeOf(s, fallback, {key.c_str(), "reference.source"}),
+            "'" + key + " = recorded' needs the gait profile, which 'reference.source = analytic' does not use: "
+            "give the range (e.g. '-10 deg .. 20 deg')");
+  }
+}
+
 void checkRangeOfMotion(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
   for (Joint j : kJoints) {
     const AngleRange& r = s.scenario.gait.range[j];
@@ -223,6 +236,7 @@ void finishRun(RunState& state, const SourceLocation& fallback, Diagnostics& dia
   checkRunLength(state, fallback, diagnostics);
   checkActuators(state, fallback, diagnostics);
   checkController(state, fallback, diagnostics);
+  checkRecordedRange(state, fallback, diagnostics);
   checkRangeOfMotion(state, fallback, diagnostics);
 }
 

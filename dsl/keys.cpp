@@ -289,9 +289,25 @@ void gaitKeys(Builder& b) {
       c.state.scenario.gait.cycles = *v;
     }
   }, {"simulation.cycles"});
+  // `LOW .. HIGH` rescales the profile onto that range; `recorded` keeps the
+  // profile's own extremes. Unset: recorded for a gait.file, the paper's range
+  // for a built-in profile (engine/model/gait.h GaitRangeSource).
   for (Joint j : kJoints) {
     b.add(std::string("gait.") + name(j) + ".range", [j](KeyContext& c) {
-      if (auto r = c.read.range(c.value(), kJointAngle)) c.state.scenario.gait.range[j] = {r->first, r->second};
+      GaitSpec& gait = c.state.scenario.gait;
+      if (c.value().kind == ValueKind::Word) {
+        if (c.value().text == "recorded") {
+          gait.range_source[j] = GaitRangeSource::Recorded;
+        } else {
+          c.read.error(c.value().location, "expected a range (e.g. '-10 deg .. 20 deg') or 'recorded' for '" +
+                                               c.read.key() + "', got " + describe(c.value()));
+        }
+        return;
+      }
+      if (auto r = c.read.range(c.value(), kJointAngle)) {
+        gait.range[j] = {r->first, r->second};
+        gait.range_source[j] = GaitRangeSource::Given;
+      }
     });
   }
 }
