@@ -9,6 +9,8 @@
 #include "app/progress_line.h"
 #include "app/run_pipeline.h"
 #include "app/scenario_options.h"
+#include "io/gait_loader.h"
+#include "io/tracked_range.h"
 
 namespace rehab::app {
 
@@ -38,6 +40,7 @@ void addRunCommand(CLI::App& root, Action& action) {
         return kExitFailure;
       }
       if (!*quiet) std::cout << "scenario: " << scenario.name << "  (output: " << *output << ")\n";
+      if (!*quiet) std::cout << io::trackedRangeLine(scenario, io::gaitDataDirectory(REHABSIM_GAIT_DATA_DIR)) << "\n";
       std::cout << metricsTable(result.metrics);
       return kExitOk;
     };

@@ -59,6 +59,8 @@ std::shared_ptr<const FourierReference> referenceFrom(const std::vector<double>&
                               FourierSeries(T, std::vector<double>(x.begin() + nc, x.end()))});
 }
 
+bool isTorqueRow(const FitRow& row) { return row.type == FitRow::kTorqueUpper || row.type == FitRow::kTorqueLower; }
+
 // One fit at one amplitude scale, repeated with tightened limits while the
 // dense check finds a violation between the collocation points.
 struct Attempt {
@@ -146,7 +148,8 @@ class Fitter {
 
  private:
   // Solves with the rows near their limits only: rows using at least
-  // kScreenUsage of their limit at the current point enter the program, and
+  // kScreenUsage of their limit at the current point enter the program (and
+  // with the first torque row, every sample row), and
   // the solve is repeated from its solution while new rows reach that usage
   // at any collocation point. On return spec.start holds the solution (empty
   // if Ipopt gave none). Leaving out far-from-active rows keeps the KKT
@@ -160,10 +163,25 @@ class Fitter {
     for (int round = 0; round < kMaxScreenRounds; ++round) {
       const std::vector<double> usage = everything->usage(spec.start);
       bool added = false;
+      bool torque_held = false;
       for (size_t r = 0; r < all.size(); ++r) {
         if (!held[r] && usage[r] >= kScreenUsage) {
           held[r] = true;
           added = true;
+        }
+        torque_held = torque_held || (held[r] && isTorqueRow(all[r]));
+      }
+      // A torque row pulls the curve away from the gait samples, which bind
+      // it only through their rows: held late, they are violated by degrees
+      // when they enter, and proving an infeasible torque limit from there
+      // ran Ipopt into its 80-iteration limit; held early, it reports the local
+      // infeasibility after 42 (rehabsim fit --frequency 0.5 --load constant:200).
+      if (torque_held) {
+        for (size_t r = 0; r < all.size(); ++r) {
+          if (!held[r] && all[r].type == FitRow::kSample) {
+            held[r] = true;
+            added = true;
+          }
         }
       }
       if (!added && round > 0) return outcome;
@@ -311,10 +329,21 @@ std::string checkSettings(const Scenario& scenario) {
 
 }  // namespace
 
-FitResult fitReference(const Scenario& scenario, const GaitProfile& profile) {
+FitResult fitReference(const Scenario& requested, const GaitProfile& profile) {
   const auto started = std::chrono::steady_clock::now();
   FitResult result;
+  // From here on the scenario's ranges are those the gait is mapped onto:
+  // the given ones, or the profile's recorded extremes.
+  Scenario scenario = requested;
+  try {
+    scenario.gait.range = trackedRange(requested.gait, profile);
+  } catch (const std::invalid_argument& e) {
+    result.message = e.what();
+    return result;
+  }
   auto finish = [&](FitResult& r) -> FitResult {
+    r.summary.range = scenario.gait.range;
+    for (Joint j : kJoints) r.summary.range_recorded[j] = requested.gait.tracksRecordedRange(j);
     r.summary.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     return r;
   };

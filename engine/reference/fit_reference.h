@@ -34,6 +34,10 @@ struct FitSummary {
   int harmonics = 0;
   int collocation_points = 0;
   double load_N = 0.0;            // the load the torque constraint used
+  // The ranges the gait was mapped onto (engine/model/gait.h trackedRange),
+  // and which of them are the profile's recorded extremes.
+  PerJoint<AngleRange> range;
+  PerJoint<bool> range_recorded{false, false};
 };
 
 struct FitResult {
@@ -43,8 +47,8 @@ struct FitResult {
   FitSummary summary;
 };
 
-// The reference stage (SPEC section 8): maps the profile onto the subject's
-// ranges at the gait frequency and fits one Fourier series per joint with
+// The reference stage (SPEC section 8): maps the profile onto the ranges of
+// trackedRange(scenario.gait, profile) (as given, or as recorded) at the gait frequency and fits one Fourier series per joint with
 // Ipopt, subject to the scenario's limits (reference_fit_problem.h):
 //   - range of motion (hard), velocity and acceleration limits;
 //   - torque feasibility: the inverse dynamics of the leg + exoskeleton under

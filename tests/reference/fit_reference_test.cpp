@@ -1,5 +1,6 @@
 #include "engine/reference/fit_reference.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -9,6 +10,7 @@
 #include "engine/pam/antagonistic_pair.h"
 #include "engine/plant/leg_parameters.h"
 #include "engine/plant/two_link_dynamics.h"
+#include "io/gait_loader.h"
 #include "paper_conditions.h"
 
 namespace rehab {
@@ -138,6 +140,65 @@ TEST(FitReference, BadProfileIsAMessageNotACrash) {
   const FitResult fit = fitReference(Scenario{}, flat);
   EXPECT_FALSE(fit.feasible);
   EXPECT_NE(fit.message.find("knee angle is constant"), std::string::npos) << fit.message;
+}
+
+
+// A gait file (an old-style .mot header, angles in degrees) without a range:
+// the reference follows the gait as recorded, hip 14..43 deg, knee
+// -60.2..-5.1 deg, not the paper's ranges. The curve stays inside the
+// recorded range (hard) and passes within max_sample_deviation_deg of every
+// sample, so its extremes are those of the file within that tolerance.
+TEST(FitReference, AGaitFileIsFittedOnItsRecordedRange) {
+  Scenario s = paperScenario(0.2, false);
+  s.gait.profile_file = std::string(REHABSIM_SOURCE_DIR) + "/tests/io/data/gait_crouch_old_header.mot";
+  s.gait.profile = "gait_crouch_old_header.mot";
+  const GaitProfile profile = io::loadGaitProfileFile(s.gait.profile_file, {});
+  const FitResult fit = fitReference(s, profile);
+  ASSERT_TRUE(fit.feasible) << fit.message;
+  const PerJoint<AngleRange> recorded{{units::deg(14.0), units::deg(43.0)}, {units::deg(-60.2), units::deg(-5.1)}};
+  const double tolerance_rad = units::deg(s.reference.max_sample_deviation_deg);
+  for (Joint j : kJoints) {
+    EXPECT_TRUE(fit.summary.range_recorded[j]) << name(j);
+    EXPECT_NEAR(fit.summary.range[j].min_rad, recorded[j].min_rad, 1e-12) << name(j);
+    EXPECT_NEAR(fit.summary.range[j].max_rad, recorded[j].max_rad, 1e-12) << name(j);
+    double low = 1e9, high = -1e9;
+    const double T = fit.reference->period_s();
+    for (int k = 0; k < 4000; ++k) {
+      const double angle = fit.reference->at(j, T * k / 4000).angle_rad;
+      low = std::min(low, angle);
+      high = std::max(high, angle);
+    }
+    EXPECT_GE(low, recorded[j].min_rad - 1e-9) << name(j);
+    EXPECT_LE(low, recorded[j].min_rad + tolerance_rad) << name(j);
+    EXPECT_LE(high, recorded[j].max_rad + 1e-9) << name(j);
+    EXPECT_GE(high, recorded[j].max_rad - tolerance_rad) << name(j);
+  }
+  // Written as a range, the same file is rescaled onto it.
+  s.gait.range_source = {GaitRangeSource::Given, GaitRangeSource::Given};
+  const FitResult rescaled = fitReference(s, profile);
+  ASSERT_TRUE(rescaled.feasible) << rescaled.message;
+  EXPECT_FALSE(rescaled.summary.range_recorded.hip);
+  EXPECT_DOUBLE_EQ(rescaled.summary.range.hip.max_rad, units::deg(16.5));
+}
+
+// An infeasible torque limit is proved by Ipopt (local infeasibility), not
+// run into its iteration limit: the sample rows are held with the first
+// torque row (fit_reference.cpp, solveScreened). Before that the failing
+// solve stopped at max_iter = 80 (108 iterations in 3 solves); now it
+// reports Infeasible_Problem_Detected after 42, 53 in 2 solves with the
+// shape-only diagnosis. The case of `rehabsim fit --frequency 0.5 --load constant:200`.
+TEST(FitReference, AnInfeasibleTorqueLimitIsDetectedNotRunIntoTheIterationLimit) {
+  Scenario s = paperScenario(0.5, false);
+  s.load.kind = LoadKind::Constant;
+  s.load.constant_N = 200.0;
+  const FitResult fit = fitReference(s, testing::defaultProfile());
+  EXPECT_FALSE(fit.feasible);
+  EXPECT_NE(fit.message.find("knee torque needs"), std::string::npos) << fit.message;
+  EXPECT_NE(fit.message.find("over by"), std::string::npos) << fit.message;
+  EXPECT_EQ(fit.summary.ipopt_status, "Infeasible_Problem_Detected");
+  EXPECT_LE(fit.summary.iterations, 60) << fit.summary.ipopt_status << " in " << fit.summary.solves << " solves";
+  std::cout << fit.summary.iterations << " iterations in " << fit.summary.solves << " solves, " << fit.summary.ipopt_status
+            << ": " << fit.message << "\n";
 }
 
 }  // namespace
