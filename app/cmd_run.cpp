@@ -11,6 +11,8 @@
 #include "app/progress_line.h"
 #include "app/run_pipeline.h"
 #include "app/scenario_options.h"
+#include "io/gait_loader.h"
+#include "io/tracked_range.h"
 
 namespace rehab::app {
 
@@ -75,6 +77,7 @@ void addRunCommand(CLI::App& root, Action& action) {
         return kExitFailure;
       }
       if (!*quiet) std::cout << "scenario: " << scenario.name << "  (output: " << folder.string() << ")\n";
+      if (!*quiet) std::cout << io::trackedRangeLine(scenario, io::gaitDataDirectory(REHABSIM_GAIT_DATA_DIR)) << "\n";
       std::cout << metricsTable(result.metrics);
       if (!result.report.empty()) std::cout << "report: " << result.report.string() << "\n";
       return kExitOk;
