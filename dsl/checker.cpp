@@ -65,14 +65,17 @@ void checkLoad(RunState& s, const SourceLocation& fallback, Diagnostics& d) {
     d.error(placeOf(s, fallback, {"load.at"}),
             "the load point " + formatNumber(sc.load.distance_from_knee_m * 100.0) +
                 " cm from the knee is beyond the ankle: the shank of a " + formatNumber(sc.subject.height_m) +
-                " m subject is " + formatNumber(shank_m * 100.0) + " cm long (0.246 x height)");
+                " m subject is " + formatNumber(shank_m * 100.0) + " cm long (" +
+                formatNumber(kWinterShank.length_per_height) + " x height)");
   }
   const double rated = ratedLoad_N(sc.subject);
   const double peak = sc.load.peak_N();
   if (peak > rated + 1e-9) {
     d.warning(placeOf(s, fallback, {"load.profile"}),
               "the load peaks at " + formatNumber(peak) + " N, above the rated load of " + formatNumber(rated) +
-                  " N for a " + formatNumber(sc.subject.mass_kg) + " kg subject (0.5 x 0.161 x mass x 10 m/s^2)");
+                  " N for a " + formatNumber(sc.subject.mass_kg) + " kg subject (" + formatNumber(kRatedLoadLegShare) +
+                  " x " + formatNumber(kLegMassFraction) + " x mass x " + formatNumber(kPaperGravity_m_s2) +
+                  " m/s^2)");
   }
 }
 
@@ -150,7 +153,8 @@ void checkActuators(RunState& s, const SourceLocation& fallback, Diagnostics& d)
     const JointActuator& a = actuators[j];
     if (a.initial_contraction_m <= kPamMaxContractionFraction * a.rest_length_m) return std::nullopt;
     return "the " + joint + " muscles' initial contraction y0 = " + formatNumber(a.initial_contraction_m * 1e3) +
-           " mm exceeds 30 % of their rest length (" + formatNumber(a.rest_length_m * 1e3) + " mm)";
+           " mm exceeds " + formatNumber(100.0 * kPamMaxContractionFraction) + " % of their rest length (" +
+           formatNumber(a.rest_length_m * 1e3) + " mm)";
   });
 }
 
