@@ -364,8 +364,9 @@ class Parser {
   }
 
   // After a number: is the next token its unit? A known unit symbol always
-  // is; another name on the same line is too (a misspelt unit), unless it
-  // starts the next entry or section.
+  // is; another name on the same line is too (a misspelt unit, reported as
+  // unknown by the checker), unless it starts the next entry or section:
+  // `name =`, `name.`, `name {`, `name LABEL {` or a section name.
   bool unitFollows() const {
     if (at(TokenKind::Percent)) return true;
     const Token& t = peek();
@@ -373,11 +374,10 @@ class Parser {
     if (t.text == "at" || t.text == "over") return false;
     if (unitSymbol(t.text)) return true;
     const TokenKind next = peek(1).kind;
-    if (next == TokenKind::Equals || next == TokenKind::Dot || next == TokenKind::LBrace ||
-        next == TokenKind::String || next == TokenKind::Identifier) {
-      return false;
-    }
-    return !isSectionName(t.text);
+    if (next == TokenKind::Equals || next == TokenKind::Dot || next == TokenKind::LBrace) return false;
+    const bool labelled_section = (next == TokenKind::String || next == TokenKind::Identifier) &&
+                                  !peek(1).line_start && peek(2).kind == TokenKind::LBrace;
+    return !labelled_section && !isSectionName(t.text);
   }
 
   void parseUnit(UnitExpression& unit) {

@@ -41,4 +41,10 @@ struct UnitInfo {
 std::optional<UnitInfo> unitSymbol(const std::string& symbol);
 const std::vector<std::string>& unitSymbols();
 
+// The symbol an unknown unit most likely stands for, or "" when none is
+// plausible: the symbol of a written-out or plural name ("seconds" -> s,
+// "kgs" -> kg), else the closest symbol by edit distance, looked for first
+// among the symbols of `expected` (when the key's dimension is known).
+std::string suggestUnit(const std::string& unknown, const std::optional<Dimension>& expected);
+
 }  // namespace rehab::dsl

@@ -46,7 +46,10 @@ std::optional<double> ValueReader::number(const Value& v, const QuantitySpec& sp
   for (const UnitFactor& f : v.unit.factors) {
     const std::optional<UnitInfo> info = unitSymbol(f.symbol);
     if (!info) {
-      error(f.location, "unknown unit '" + f.symbol + "'" + didYouMean(f.symbol, unitSymbols()));
+      // A lone unit stands for the key's whole dimension: look among its units first.
+      const bool alone = v.unit.factors.size() == 1 && f.power == 1;
+      const std::string guess = suggestUnit(f.symbol, alone ? std::optional<Dimension>(spec.dimension) : std::nullopt);
+      error(f.location, "unknown unit '" + f.symbol + "'" + (guess.empty() ? "" : "; did you mean '" + guess + "'?"));
       return std::nullopt;
     }
     dimension = dimension * info->dimension.power(f.power);

@@ -153,6 +153,49 @@ TEST(Units, LoadForms) {
   EXPECT_EQ(only("load = none").load.kind, LoadKind::None);
 }
 
+// A misspelt unit is reported as an unknown unit with the likely one, in
+// every dimension and wherever the value stands (end of a section, end of a
+// line with more keys below, before another key on the same line).
+TEST(Units, MisspeltUnitIsNamedWithASuggestion) {
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"subject { mass = 70 kgs }", "unknown unit 'kgs'; did you mean 'kg'?"},                 // mass
+      {"subject.mass = 70 kgs\nsubject.height = 1.7 m", "unknown unit 'kgs'; did you mean 'kg'?"},
+      {"subject {\n  mass = 70 kgs\n  height = 1.7 m\n}", "unknown unit 'kgs'; did you mean 'kg'?"},
+      {"subject { mass = 70 kgs  height = 1.72 m }", "unknown unit 'kgs'; did you mean 'kg'?"},
+      {"subject.height = 172 cms\ngait.cycles = 2", "unknown unit 'cms'; did you mean 'cm'?"},  // length
+      {"exoskeleton.pulley_radius = 20 mms\ngait.cycles = 2", "unknown unit 'mms'; did you mean 'mm'?"},
+      {"gait.hip.range = -10 degs .. 20 deg", "unknown unit 'degs'; did you mean 'deg'?"},      // angle
+      {"gait.frequency = 0.2 hz\ngait.cycles = 2", "unknown unit 'hz'; did you mean 'Hz'?"},    // frequency
+      {"load.constant = 20 Ns\ngait.cycles = 2", "unknown unit 'Ns'; did you mean 'N'?"},       // force
+      {"load.constant = 20 newtons", "unknown unit 'newtons'; did you mean 'N'?"},
+      {"exoskeleton.nominal_pressure = 200 kpa\ngait.cycles = 2", "unknown unit 'kpa'; did you mean 'kPa'?"},
+      {"exoskeleton.valve.max_pressure = 6 bars", "unknown unit 'bars'; did you mean 'bar'?"},  // pressure
+      {"simulation.duration = 10 secs\ngait.frequency = 0.2 Hz", "unknown unit 'secs'; did you mean 's'?"},
+      {"simulation.duration = 10 seconds", "unknown unit 'seconds'; did you mean 's'?"},        // time
+      {"exoskeleton.valve.time_constant = 50 msec", "unknown unit 'msec'; did you mean 'ms'?"},
+      {"reference.max_velocity = 300 deg/sec", "unknown unit 'sec'; did you mean 's'?"},        // compound
+      {"reference.torque_fraction_limit = 80 percent", "unknown unit 'percent'; did you mean '%'?"},
+  };
+  for (const Case& c : cases) {
+    const LoadResult r = loadText(c.text);
+    EXPECT_FALSE(r.ok()) << c.text;
+    const std::string text = r.formattedDiagnostics();
+    EXPECT_NE(text.find(c.message), std::string::npos) << c.text << "\n" << text;
+    EXPECT_EQ(text.find("plain number"), std::string::npos) << c.text << "\n" << text;
+    EXPECT_EQ(r.diagnostics.errorCount(), 1) << c.text << "\n" << text;
+  }
+  // No suggestion when nothing is close.
+  const std::string far = loadText("subject.mass = 70 zorkmids").formattedDiagnostics();
+  EXPECT_NE(far.find("unknown unit 'zorkmids'\n"), std::string::npos) << far;
+  // A number without a unit still asks for one.
+  EXPECT_NE(loadText("subject.mass = 70\nsubject.height = 1.7 m").formattedDiagnostics().find("got a plain number"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace rehab::dsl
 
