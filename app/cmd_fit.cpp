@@ -83,7 +83,7 @@ void addFitCommand(CLI::App& root, Action& action) {
       ->check(CLI::IsMember(io::builtinGaitProfileNames()));
   sub->add_option("--feasibility", options->feasibility,
                   "strict: fail when the gait does not fit the limits; relax: shrink its amplitude until it does")
-      ->check(CLI::IsMember({"strict", "relax"}));
+      ->check(CLI::IsMember(enumNames<FeasibilityMode>()));
   sub->add_option("-o,--output", options->output, "Folder to write reference.csv to");
   sub->callback([&action, options] { action = [options] { return runFit(*options); }; });
 }

@@ -10,10 +10,12 @@ namespace rehab::app {
 void addScenarioOptions(CLI::App& command, ScenarioOptions& o) {
   command.add_option("scenario", o.file, "Scenario file (.rehab); none: the built-in default");
   command.add_option("--set", o.sets, "Override a scenario value, e.g. --set gait.frequency=0.5Hz");
-  command.add_option("--controller", o.controller, "Controller: bsmc, smc or pid")
-      ->check(CLI::IsMember({"bsmc", "smc", "pid"}));
+  command.add_option("--controller", o.controller, "Controller: " + enumNameList<ControllerKind>(" or "))
+      ->check(CLI::IsMember(enumNames<ControllerKind>()));
   command.add_option("--frequency", o.frequency_Hz, "Gait frequency [Hz]")->check(CLI::Range(0.05, 2.0));
-  command.add_option("--load", o.load, "External load: none, ramp (0 -> 75.44 N over 15 s) or constant:<N>");
+  command.add_option("--load", o.load, std::string("External load: ") + name(LoadKind::None) + ", " +
+                                           name(LoadKind::Ramp) + " (0 -> 75.44 N over 15 s) or " +
+                                           name(LoadKind::Constant) + ":<N>");
   command.add_option("--duration", o.duration_s, "Simulated duration [s]")->check(CLI::Range(0.01, 36000.0));
   command.add_option("--cycles", o.cycles, "Gait cycles to run")->check(CLI::Range(0.1, 10000.0));
 }
@@ -33,14 +35,17 @@ bool shortcutOverrides(const ScenarioOptions& o, std::vector<std::string>& overr
   if (!o.controller.empty()) overrides.push_back("controller.kind=" + o.controller);
   if (o.frequency_Hz > 0.0) overrides.push_back("gait.frequency=" + number(o.frequency_Hz) + " Hz");
   if (o.load.empty()) return true;
-  if (o.load == "none") {
-    overrides.push_back("load=none");
-  } else if (o.load == "ramp") {  // the paper's experiment (SPEC section 6)
-    overrides.push_back("load.ramp=0 N -> 75.44 N over 15 s");
-  } else if (o.load.rfind("constant:", 0) == 0) {
-    overrides.push_back("load.constant=" + o.load.substr(9) + " N");
+  const std::string none = name(LoadKind::None);
+  const std::string ramp = name(LoadKind::Ramp);
+  const std::string constant = name(LoadKind::Constant);
+  if (o.load == none) {
+    overrides.push_back("load=" + none);
+  } else if (o.load == ramp) {  // the paper's experiment (SPEC section 6)
+    overrides.push_back("load." + ramp + "=0 N -> 75.44 N over 15 s");
+  } else if (o.load.rfind(constant + ":", 0) == 0) {
+    overrides.push_back("load." + constant + "=" + o.load.substr(constant.size() + 1) + " N");
   } else {
-    error = "--load: expected none, ramp or constant:<force in N>, got '" + o.load + "'\n";
+    error = "--load: expected " + none + ", " + ramp + " or " + constant + ":<force in N>, got '" + o.load + "'\n";
     return false;
   }
   return true;

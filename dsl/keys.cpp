@@ -195,9 +195,7 @@ void muscleKeys(Builder& b, const std::string& prefix, const std::vector<Joint>&
 
 void exoskeletonKeys(Builder& b) {
   b.add("exoskeleton.setup", [](KeyContext& c) {
-    if (auto v = c.read.choice(c.value(), {"bench", "worn"})) {
-      c.state.scenario.exoskeleton.setup = *v == "bench" ? Setup::Bench : Setup::Worn;
-    }
+    if (auto v = c.read.choice<Setup>(c.value())) c.state.scenario.exoskeleton.setup = *v;
   });
   struct Link {
     const char* name;
@@ -378,10 +376,11 @@ void setSteps(KeyContext& c, const Value& v) {
 
 void loadKeys(Builder& b) {
   const std::string slot = "load.profile";
-  // load = none | FORCE | FROM -> TO over T | [steps]
+  // load = none | FORCE | FROM -> TO over T | [steps]; the kind's own key
+  // (load.constant, load.ramp, load.steps) takes its form alone.
   b.addInSlot("load", slot, [](KeyContext& c) {
     const Value& v = c.value();
-    if (v.kind == ValueKind::Word && v.text == "none") {
+    if (v.kind == ValueKind::Word && parseEnum<LoadKind>(v.text) == LoadKind::None) {
       c.state.scenario.load.kind = LoadKind::None;
     } else if (v.kind == ValueKind::Ramp) {
       setRamp(c, v);
@@ -390,13 +389,14 @@ void loadKeys(Builder& b) {
     } else if (v.kind == ValueKind::Number || (v.kind == ValueKind::Word && v.text == "rated")) {
       setConstant(c, v);
     } else {
-      c.read.error(v.location, "expected none, a force, a ramp (0 N -> 75 N over 15 s) or a list of steps for "
-                               "'load', got " + describe(v));
+      c.read.error(v.location, std::string("expected ") + name(LoadKind::None) + ", a force, a ramp (0 N -> 75 N "
+                               "over 15 s) or a list of steps for 'load', got " + describe(v));
     }
   });
-  b.addInSlot("load.constant", slot, [](KeyContext& c) { setConstant(c, c.value()); });
-  b.addInSlot("load.ramp", slot, [](KeyContext& c) { setRamp(c, c.value()); });
-  b.addInSlot("load.steps", slot, [](KeyContext& c) { setSteps(c, c.value()); });
+  const std::string load = "load.";
+  b.addInSlot(load + name(LoadKind::Constant), slot, [](KeyContext& c) { setConstant(c, c.value()); });
+  b.addInSlot(load + name(LoadKind::Ramp), slot, [](KeyContext& c) { setRamp(c, c.value()); });
+  b.addInSlot(load + name(LoadKind::Steps), slot, [](KeyContext& c) { setSteps(c, c.value()); });
   b.add("load.at", [](KeyContext& c) {
     const Value& v = c.value();
     if (v.kind == ValueKind::Word) {
@@ -445,20 +445,12 @@ QuantitySpec gainSpec(std::size_t i) { return gainKeys()[i].spec; }
 
 void controllerKeys(Builder& b) {
   KeyApply kind = [](KeyContext& c) {
-    if (auto v = c.read.choice(c.value(), {"bsmc", "smc", "pid"})) {
-      c.state.scenario.controller.kind = *v == "bsmc" ? ControllerKind::Bsmc
-                                         : *v == "smc" ? ControllerKind::Smc
-                                                       : ControllerKind::Pid;
-    }
+    if (auto v = c.read.choice<ControllerKind>(c.value())) c.state.scenario.controller.kind = *v;
   };
   b.addInSlot("controller", "controller.kind", kind);
   b.addInSlot("controller.kind", "controller.kind", kind);
   b.add("controller.zeta", [](KeyContext& c) {
-    if (auto v = c.read.choice(c.value(), {"tde", "model", "none"})) {
-      c.state.scenario.controller.zeta = *v == "tde"     ? ZetaEstimator::TimeDelay
-                                         : *v == "model" ? ZetaEstimator::Model
-                                                         : ZetaEstimator::None;
-    }
+    if (auto v = c.read.choice<ZetaEstimator>(c.value())) c.state.scenario.controller.zeta = *v;
   });
   for (std::size_t i = 0; i < controllerGainFields().size(); ++i) {
     const auto field = controllerGainFields()[i].field;
@@ -496,14 +488,7 @@ void simulationKeys(Builder& b) {
   b.quantity("simulation.accuracy", q(dim::kNone, "a plain number", "", 1.0, 1.0e-12, 0.1),
              [](RunState& s, double v) { s.scenario.simulation.accuracy = v; });
   b.add("simulation.integrator", [](KeyContext& c) {
-    const std::vector<std::string> names = {"rk_merson", "rk3", "semi_explicit_euler2", "verlet"};
-    if (auto v = c.read.choice(c.value(), names)) {
-      const IntegratorKind kinds[] = {IntegratorKind::RungeKuttaMerson, IntegratorKind::RungeKutta3,
-                                      IntegratorKind::SemiExplicitEuler2, IntegratorKind::Verlet};
-      for (std::size_t i = 0; i < names.size(); ++i) {
-        if (names[i] == *v) c.state.scenario.simulation.integrator = kinds[i];
-      }
-    }
+    if (auto v = c.read.choice<IntegratorKind>(c.value())) c.state.scenario.simulation.integrator = *v;
   });
   b.add("simulation.metrics_window", [](KeyContext& c) {
     if (auto r = c.read.range(c.value(), kLoadTime)) {
@@ -517,9 +502,7 @@ void simulationKeys(Builder& b) {
 
 void referenceKeys(Builder& b) {
   b.add("reference.source", [](KeyContext& c) {
-    if (auto v = c.read.choice(c.value(), {"fitted", "analytic"})) {
-      c.state.scenario.reference.source = *v == "fitted" ? ReferenceSource::Fitted : ReferenceSource::Analytic;
-    }
+    if (auto v = c.read.choice<ReferenceSource>(c.value())) c.state.scenario.reference.source = *v;
   });
   b.add("reference.harmonics", [](KeyContext& c) {
     if (auto v = c.read.whole(c.value(), 1, 50)) c.state.scenario.reference.harmonics = static_cast<int>(*v);
@@ -540,9 +523,7 @@ void referenceKeys(Builder& b) {
   b.quantity("reference.torque_fraction_limit", q(dim::kNone, "a fraction", "", 1.0, 0.0, 1.0, true),
              [](RunState& s, double v) { s.scenario.reference.torque_fraction_limit = v; });
   b.add("reference.feasibility", [](KeyContext& c) {
-    if (auto v = c.read.choice(c.value(), {"strict", "relax"})) {
-      c.state.scenario.reference.feasibility = *v == "strict" ? FeasibilityMode::Strict : FeasibilityMode::Relax;
-    }
+    if (auto v = c.read.choice<FeasibilityMode>(c.value())) c.state.scenario.reference.feasibility = *v;
   });
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dsl/keys.h"
 #include "dsl/lexer.h"
 #include "dsl/units.h"
 
@@ -30,15 +31,11 @@ bool isKeyword(const std::string& word) {
   return word == "include" || word == "scenario" || word == "sweep" || word == "protocol" || word == "session";
 }
 
-// Names that start a section: an identifier with one of these names after a
-// number is never taken for its unit.
+// Names that start a section (the key table's top-level sections) or a
+// block: an identifier with one of these names after a number is never taken
+// for its unit.
 bool isSectionName(const std::string& word) {
-  static const char* const names[] = {"subject", "exoskeleton", "gait",   "load",      "controller",
-                                      "sensor",  "simulation",  "output", "reference"};
-  for (const char* n : names) {
-    if (word == n) return true;
-  }
-  return isKeyword(word);
+  return isKeyword(word) || KeyTable::instance().isSection(word);  // a word has no '.': top level only
 }
 
 class Parser {

@@ -7,6 +7,7 @@
 #include "dsl/ast.h"
 #include "dsl/diagnostic.h"
 #include "dsl/units.h"
+#include "engine/model/enum_names.h"
 
 namespace rehab::dsl {
 
@@ -35,6 +36,13 @@ class ValueReader {
   std::optional<long long> whole(const Value& v, long long min, long long max);
   // A word (or string) among `options`.
   std::optional<std::string> choice(const Value& v, const std::vector<std::string>& options);
+  // A word (or string) naming a value of E (engine/model/enum_names.h).
+  template <typename E>
+  std::optional<E> choice(const Value& v) {
+    const std::optional<std::string> word = choice(v, enumNames<E>());
+    if (!word) return std::nullopt;
+    return parseEnum<E>(*word);
+  }
   std::optional<bool> flag(const Value& v);
   std::optional<std::string> text(const Value& v);  // a string in quotes
 

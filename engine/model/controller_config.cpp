@@ -2,24 +2,6 @@
 
 namespace rehab {
 
-const char* name(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::Bsmc: return "bsmc";
-    case ControllerKind::Smc: return "smc";
-    case ControllerKind::Pid: return "pid";
-  }
-  return "?";
-}
-
-const char* name(ZetaEstimator estimator) {
-  switch (estimator) {
-    case ZetaEstimator::TimeDelay: return "tde";
-    case ZetaEstimator::Model: return "model";
-    case ZetaEstimator::None: return "none";
-  }
-  return "?";
-}
-
 // Tuning procedure (the same for both sliding-mode controllers): keep Table
 // 1's rho, alpha, beta, gamma; grid-search the gains it does not give, equal
 // for both joints, on the paper's four plant conditions (0.2 / 0.5 Hz x no

@@ -1,12 +1,24 @@
 #pragma once
+#include "engine/model/enum_names.h"
 #include "engine/model/joint.h"
 
 namespace rehab {
 
 enum class ControllerKind { Bsmc, Smc, Pid };
+template <>
+struct EnumNames<ControllerKind> {
+  static constexpr std::array<EnumName<ControllerKind>, 3> table{
+      {{"bsmc", ControllerKind::Bsmc}, {"smc", ControllerKind::Smc}, {"pid", ControllerKind::Pid}}};
+};
+
 // How zeta(k) of the discrete plant y2(k) = zeta(k) + lambda u(k) is
-// estimated (SPEC section 9).
+// estimated (SPEC section 9): time-delay estimation, the nominal model, or 0.
 enum class ZetaEstimator { TimeDelay, Model, None };
+template <>
+struct EnumNames<ZetaEstimator> {
+  static constexpr std::array<EnumName<ZetaEstimator>, 3> table{
+      {{"tde", ZetaEstimator::TimeDelay}, {"model", ZetaEstimator::Model}, {"none", ZetaEstimator::None}}};
+};
 
 // Gains of one joint's controller; which of them apply depends on the kind.
 // Units: the controllers work on the joint angle in rad, so rho [rad/s^2],
@@ -42,9 +54,6 @@ struct ControllerConfig {
   ZetaEstimator zeta = ZetaEstimator::TimeDelay;
   PerJoint<ControllerGains> gains{defaultGains(ControllerKind::Bsmc), defaultGains(ControllerKind::Bsmc)};
 };
-
-const char* name(ControllerKind kind);
-const char* name(ZetaEstimator estimator);
 
 // Eq. 29's bracket: gamma - gamma^2 beta^2 / 4 - alpha^2 gamma^2 / (4 (1 - Ts^2)) - Ts^2.
 // BSMC gains are valid when it is positive.

@@ -1,4 +1,5 @@
 #pragma once
+#include "engine/model/enum_names.h"
 #include "engine/model/joint.h"
 #include "engine/model/pam_coefficients.h"
 
@@ -8,6 +9,10 @@ namespace rehab {
 // the external load stands in for the leg); `worn` adds the subject's thigh,
 // shank and foot (Winter segments) to the exoskeleton links.
 enum class Setup { Bench, Worn };
+template <>
+struct EnumNames<Setup> {
+  static constexpr std::array<EnumName<Setup>, 2> table{{{"bench", Setup::Bench}, {"worn", Setup::Worn}}};
+};
 
 // One rigid exoskeleton link; its length follows the subject's segment.
 struct ExoLink {

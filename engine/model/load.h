@@ -1,11 +1,22 @@
 #pragma once
 #include <vector>
 
+#include "engine/model/enum_names.h"
+
 namespace rehab {
 
 // External load (SPEC section 6): a vertical downward force of magnitude L(t)
 // at a point of the shank.
+// The names are the scenario language's: load = none, load.constant,
+// load.ramp, load.steps.
 enum class LoadKind { None, Constant, Ramp, Steps };
+template <>
+struct EnumNames<LoadKind> {
+  static constexpr std::array<EnumName<LoadKind>, 4> table{{{"none", LoadKind::None},
+                                                             {"constant", LoadKind::Constant},
+                                                             {"ramp", LoadKind::Ramp},
+                                                             {"steps", LoadKind::Steps}}};
+};
 
 struct LoadStep {
   double start_time_s = 0.0;  // from this time on ...

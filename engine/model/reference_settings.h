@@ -1,10 +1,26 @@
 #pragma once
+#include "engine/model/enum_names.h"
 #include "engine/model/joint.h"
 
 namespace rehab {
 
+// Fitted: the Ipopt fit to the gait profile; analytic: a cosine over each
+// joint's range.
 enum class ReferenceSource { Fitted, Analytic };
+template <>
+struct EnumNames<ReferenceSource> {
+  static constexpr std::array<EnumName<ReferenceSource>, 2> table{
+      {{"fitted", ReferenceSource::Fitted}, {"analytic", ReferenceSource::Analytic}}};
+};
+
+// What the fit does when the limits bend the gait: fail (strict) or scale the
+// amplitude down until it fits (relax).
 enum class FeasibilityMode { Strict, Relax };
+template <>
+struct EnumNames<FeasibilityMode> {
+  static constexpr std::array<EnumName<FeasibilityMode>, 2> table{
+      {{"strict", FeasibilityMode::Strict}, {"relax", FeasibilityMode::Relax}}};
+};
 
 // Settings of the reference stage (SPEC section 8; the Ipopt fit).
 struct ReferenceSettings {

@@ -1,9 +1,16 @@
 #pragma once
+#include "engine/model/enum_names.h"
 
 namespace rehab {
 
 // Integrators offered for the continuous plant between control samples.
 enum class IntegratorKind { RungeKuttaMerson, RungeKutta3, SemiExplicitEuler2, Verlet };
+template <>
+struct EnumNames<IntegratorKind> {
+  static constexpr std::array<EnumName<IntegratorKind>, 4> table{
+      {{"rk_merson", IntegratorKind::RungeKuttaMerson}, {"rk3", IntegratorKind::RungeKutta3},
+       {"semi_explicit_euler2", IntegratorKind::SemiExplicitEuler2}, {"verlet", IntegratorKind::Verlet}}};
+};
 
 struct SimulationSettings {
   double sample_time_s = 0.005;  // Ts: paper section 4 (MyRIO, 5 ms)
