@@ -1,7 +1,7 @@
 // `rehabsim fit [SCENARIO]`: the reference stage alone. Maps the scenario's
 // gait profile onto the subject, fits the periodic reference with Ipopt under
 // the range, velocity, acceleration and torque limits, and prints the fit
-// summary with the torque margin. With --output, writes reference.csv.
+// summary with the torque used. With --output, writes reference.csv.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -77,7 +77,7 @@ int runFit(const FitOptions& o) {
 void addFitCommand(CLI::App& root, Action& action) {
   auto options = std::make_shared<FitOptions>();
   CLI::App* sub = root.add_subcommand(
-      "fit", "Fit the scenario's reference alone (Ipopt) and print the fit summary with the torque margin");
+      "fit", "Fit the scenario's reference alone (Ipopt) and print the fit summary with the torque used");
   addScenarioOptions(*sub, options->scenario);
   sub->add_option("--profile", options->profile, "Built-in gait profile (opensim_subject01, schwartz2008_children)")
       ->check(CLI::IsMember(io::builtinGaitProfileNames()));

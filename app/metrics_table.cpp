@@ -3,32 +3,67 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "io/joint_metric_fields.h"
+
 namespace rehab::app {
 
 namespace {
 
-const char* kHeader = "%-6s %10s %12s %11s %10s %12s %9s\n";
-const char* kRow = "%-6s %10.3f %12.3f %11.3f %10.3f %12.1f %8.0f%%\n";
+// The columns of the terminal table: the metrics of io/joint_metric_fields.h
+// that have a terminal label, each headed "label[unit]".
+struct Column {
+  const io::JointMetricField* field;
+  std::string header;
+  int width;
+};
 
-std::string line(const char* format, const char* joint, const JointMetrics& m) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, format, joint, m.rmse_deg, m.ise_deg2_s, m.iae_deg_s,
-                m.max_abs_error_deg, m.chattering_kPa_per_s, 100.0 * m.worst_torque_fraction);
-  return buffer;
+const std::vector<Column>& columns() {
+  static const std::vector<Column> list = [] {
+    std::vector<Column> c;
+    for (const io::JointMetricField& f : io::kJointMetricFields) {
+      if (!f.terminal_label) continue;
+      std::string header = f.terminal_label;
+      if (*f.unit) header += std::string("[") + f.unit + "]";
+      // Two spaces before each header; at least 10 wide so that numbers line up.
+      c.push_back({&f, header, std::max(10, static_cast<int>(header.size()) + 2)});
+    }
+    return c;
+  }();
+  return list;
+}
+
+constexpr int kJointWidth = 6;
+
+std::string line(const char* joint, const JointMetrics& m) {
+  char buffer[400];  // a column of %f of a double fits
+  std::snprintf(buffer, sizeof buffer, "%-*s", kJointWidth, joint);
+  std::string out = buffer;
+  for (const Column& c : columns()) {
+    const io::JointMetricField& f = *c.field;
+    const int suffix = static_cast<int>(std::char_traits<char>::length(f.terminal_suffix));
+    std::snprintf(buffer, sizeof buffer, "%*.*f%s", c.width - suffix, f.terminal_decimals,
+                  f.terminal_scale * (m.*f.field), f.terminal_suffix);
+    out += buffer;
+  }
+  return out + "\n";
 }
 
 std::string header(const std::string& first_column) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, kHeader, first_column.c_str(), "RMSE[deg]", "ISE[deg2 s]", "IAE[deg s]",
-                "max|e|[deg]", "chat[kPa/s]", "torque");
-  return buffer;
+  char buffer[400];  // a column of %f of a double fits
+  std::snprintf(buffer, sizeof buffer, "%-*s", kJointWidth, first_column.c_str());
+  std::string out = buffer;
+  for (const Column& c : columns()) {
+    std::snprintf(buffer, sizeof buffer, "%*s", c.width, c.header.c_str());
+    out += buffer;
+  }
+  return out + "\n";
 }
 
 }  // namespace
 
 std::string metricsTable(const RunMetrics& metrics) {
   std::string out = header("joint");
-  for (Joint j : kJoints) out += line(kRow, name(j), metrics.joint[j]);
+  for (Joint j : kJoints) out += line(name(j), metrics.joint[j]);
   return out;
 }
 
@@ -43,7 +78,7 @@ std::string metricsTable(const std::vector<NamedMetrics>& runs) {
       out += name_column + "FAILED: " + r.error + "\n";
       continue;
     }
-    for (Joint j : kJoints) out += (j == Joint::Hip ? name_column : pad) + line(kRow, name(j), r.metrics.joint[j]);
+    for (Joint j : kJoints) out += (j == Joint::Hip ? name_column : pad) + line(name(j), r.metrics.joint[j]);
   }
   return out;
 }

@@ -1,7 +1,9 @@
 #include "render/html_report.h"
 
+#include <array>
 #include <cstdio>
 
+#include "io/joint_metric_fields.h"
 #include "render/base64.h"
 
 namespace rehab::render {
@@ -46,26 +48,49 @@ std::string cell(const std::string& key, const std::string& text) {
   return "<td data-metric=\"" + htmlEscaped(key) + "\">" + htmlEscaped(text) + "</td>";
 }
 
-// The per-joint metrics table. `prefix` goes before each data-metric key.
+// "deg^2 s" as "deg\u00b2 s": units are stored in ASCII, the report shows
+// the superscript.
+std::string unitText(const std::string& unit) {
+  std::string out;
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    if (unit.compare(i, 2, "^2") == 0) {
+      out += "\u00b2";
+      ++i;
+    } else {
+      out += unit[i];
+    }
+  }
+  return out;
+}
+
+std::string columnLabel(const io::JointMetricField& f) {
+  return *f.unit ? std::string(f.label) + " [" + unitText(f.unit) + "]" : std::string(f.label);
+}
+
+std::string shown(const io::JointMetricField& f, const JointMetrics& m) {
+  const double value = m.*f.field;
+  return f.negative_means_never ? formatSettlingTime(value) : formatMetric(value);
+}
+
+// The per-joint metrics table: every metric of io/joint_metric_fields.h,
+// each cell keyed "joint.name" as in metrics.json.
 std::string metricsTable(const RunMetrics& m) {
-  std::string h = "<table class=\"metrics\">\n<thead><tr><th>joint</th><th>RMSE [deg]</th><th>ISE [deg\u00b2 s]</th>"
-                  "<th>IAE [deg s]</th><th>max |e| [deg]</th><th>settling time [s]</th><th>chattering [kPa/s]</th>"
-                  "<th>worst torque fraction</th></tr></thead>\n<tbody>\n";
+  std::string h = "<table class=\"metrics\">\n<thead><tr><th>joint</th>";
+  for (const io::JointMetricField& f : io::kJointMetricFields) h += "<th>" + htmlEscaped(columnLabel(f)) + "</th>";
+  h += "</tr></thead>\n<tbody>\n";
   for (Joint j : kJoints) {
-    const JointMetrics& x = m.joint[j];
     const std::string k = std::string(name(j)) + ".";
     h += "<tr><th>" + std::string(name(j)) + "</th>";
-    h += cell(k + "rmse_deg", formatMetric(x.rmse_deg));
-    h += cell(k + "ise_deg2_s", formatMetric(x.ise_deg2_s));
-    h += cell(k + "iae_deg_s", formatMetric(x.iae_deg_s));
-    h += cell(k + "max_abs_error_deg", formatMetric(x.max_abs_error_deg));
-    h += cell(k + "settling_time_s", formatSettlingTime(x.settling_time_s));
-    h += cell(k + "chattering_kPa_per_s", formatMetric(x.chattering_kPa_per_s));
-    h += cell(k + "worst_torque_fraction", formatMetric(x.worst_torque_fraction));
+    for (const io::JointMetricField& f : io::kJointMetricFields) h += cell(k + f.name, shown(f, m.joint[j]));
     h += "</tr>\n";
   }
   return h + "</tbody>\n</table>\n";
 }
+
+// The metrics of the batch table, per joint.
+const std::array<double JointMetrics::*, 4> kBatchColumns = {&JointMetrics::rmse_deg, &JointMetrics::max_abs_error_deg,
+                                                             &JointMetrics::iae_deg_s,
+                                                             &JointMetrics::chattering_kPa_per_s};
 
 std::string figures(const std::vector<ReportImage>& plots) {
   std::string h;
@@ -81,7 +106,8 @@ std::string figures(const std::vector<ReportImage>& plots) {
 const char* kPrecisionNote =
     "<p class=\"note\">Values from metrics.json, printed to 4 significant digits. ISE and IAE are sums over "
     "the samples times the sample time; chattering is the summed change of the control input per second "
-    "(SPEC section 10). Worst torque fraction: largest required / available torque.</p>\n";
+    "(SPEC section 10). Torque used: the largest share of the available joint torque that the reference needs "
+    "along the run (1 = all of it; SPEC section 3 allows 0.8).</p>\n";
 
 }  // namespace
 
@@ -152,9 +178,9 @@ std::string batchReportHtml(const BatchReport& r) {
   h += "<h1>" + htmlEscaped(r.title) + "</h1>\n<p class=\"meta\">" + std::to_string(r.runs.size()) + " runs.</p>\n";
   h += "<h2>Runs</h2>\n<table class=\"metrics\">\n<thead><tr><th>run</th><th>controller</th><th>condition</th>";
   for (Joint j : kJoints) {
-    const std::string n = name(j);
-    h += "<th>" + n + " RMSE [deg]</th><th>" + n + " max |e| [deg]</th><th>" + n + " IAE [deg s]</th><th>" + n +
-         " chattering [kPa/s]</th>";
+    for (auto field : kBatchColumns) {
+      h += "<th>" + htmlEscaped(std::string(name(j)) + " " + columnLabel(io::jointMetricField(field))) + "</th>";
+    }
   }
   h += "</tr></thead>\n<tbody>\n";
   for (const BatchRunSummary& run : r.runs) {
@@ -166,10 +192,10 @@ std::string batchReportHtml(const BatchReport& r) {
     for (Joint j : kJoints) {
       const JointMetrics& x = run.metrics.joint[j];
       const std::string k = run.run_name + "/" + name(j) + ".";
-      h += cell(k + "rmse_deg", formatMetric(x.rmse_deg));
-      h += cell(k + "max_abs_error_deg", formatMetric(x.max_abs_error_deg));
-      h += cell(k + "iae_deg_s", formatMetric(x.iae_deg_s));
-      h += cell(k + "chattering_kPa_per_s", formatMetric(x.chattering_kPa_per_s));
+      for (auto field : kBatchColumns) {
+        const io::JointMetricField& f = io::jointMetricField(field);
+        h += cell(k + f.name, shown(f, x));
+      }
     }
     h += "</tr>\n";
   }

@@ -14,7 +14,7 @@ namespace rehab {
 //     remaining sample, counted from the first sample; -1 if the last sample
 //     is outside the band
 //   chattering = sum_{k>=1} |u(k) - u(k-1)| / ((n - 1) Ts) [kPa/s]; 0 if n = 1
-// worst_torque_fraction is left at 0 (the simulation fills it).
+// worst_torque_used_fraction is left at 0 (the simulation fills it).
 // Throws std::invalid_argument on empty or mismatched inputs or Ts <= 0.
 JointMetrics computeJointMetrics(const std::vector<double>& error_rad,
                                  const std::vector<double>& command_Pa, double sample_time_s,

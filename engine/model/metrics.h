@@ -13,7 +13,7 @@ struct JointMetrics {
   double max_abs_error_deg = 0.0;
   double settling_time_s = -1.0;     // first time |e| stays under the band; -1: never
   double chattering_kPa_per_s = 0.0; // sum |u(k) - u(k-1)| / duration
-  double worst_torque_fraction = 0.0;  // largest |T_required| / T_available along the run
+  double worst_torque_used_fraction = 0.0;  // torque used: largest |T_required| / T_available along the run
 };
 
 struct RunMetrics {

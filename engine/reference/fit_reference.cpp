@@ -394,8 +394,8 @@ std::vector<SummaryRow> fitSummaryRows(const FitSummary& s) {
     const std::string joint = name(j);
     rows.push_back({joint + " residual RMS", number("%.3f deg", s.residual_rms_deg[j])});
     rows.push_back({joint + " residual max", number("%.3f deg", s.residual_max_deg[j])});
-    rows.push_back({joint + " torque margin", number("%.1f %% of available torque", 100.0 * s.torque_fraction[j]) +
-                                                  number(" at %.1f %% of the cycle", s.torque_fraction_percent[j])});
+    rows.push_back({joint + " torque used", number("%.1f %% of available torque", 100.0 * s.torque_fraction[j]) +
+                                                number(" at %.1f %% of the cycle", s.torque_fraction_percent[j])});
     rows.push_back({joint + " peak velocity", number("%.1f deg/s", s.peak_velocity_deg_s[j])});
     rows.push_back({joint + " peak acceleration", number("%.1f deg/s^2", s.peak_acceleration_deg_s2[j])});
   }

@@ -98,7 +98,7 @@ class ClosedLoop {
     const SimulationSettings& sim = scenario_.simulation;
     result.metrics = computeMetrics(result.record, sim.metrics_start_s, sim.metrics_end_s);
     const TorqueMargin margin = torqueMargin(scenario_, leg_, reference_, duration, Ts_);
-    for (Joint j : kJoints) result.metrics.joint[j].worst_torque_fraction = margin.worst_fraction[j];
+    for (Joint j : kJoints) result.metrics.joint[j].worst_torque_used_fraction = margin.worst_fraction[j];
     return result;
   }
 

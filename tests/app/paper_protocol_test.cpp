@@ -38,8 +38,8 @@ TEST(PaperProtocol, EveryConditionTracksWithBoundedErrorWithinTheTorqueBudget) {
       const JointMetrics& m = r.metrics.joint[j];
       EXPECT_TRUE(std::isfinite(m.rmse_deg)) << s.name;
       EXPECT_LT(m.max_abs_error_deg, 20.0) << s.name << " " << name(j);
-      EXPECT_LE(m.worst_torque_fraction, 0.8) << s.name << " " << name(j);
-      EXPECT_GT(m.worst_torque_fraction, 0.0) << s.name << " " << name(j);
+      EXPECT_LE(m.worst_torque_used_fraction, 0.8) << s.name << " " << name(j);
+      EXPECT_GT(m.worst_torque_used_fraction, 0.0) << s.name << " " << name(j);
     }
     EXPECT_TRUE(std::filesystem::exists(root / s.name / "timeseries.csv"));
     EXPECT_TRUE(std::filesystem::exists(root / s.name / "metrics.json"));

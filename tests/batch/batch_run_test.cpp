@@ -42,8 +42,8 @@ TEST(Batch, AFailingRunIsReportedAndTheOthersComplete) {
     EXPECT_EQ(row.settings.size(), 1u);
   }
   // The 20 N run and the unloaded one differ: each row is its own run.
-  EXPECT_NE(rowWithId(summary, "light").metrics.joint.knee.worst_torque_fraction,
-            summary.rows.front().metrics.joint.knee.worst_torque_fraction);
+  EXPECT_NE(rowWithId(summary, "light").metrics.joint.knee.worst_torque_used_fraction,
+            summary.rows.front().metrics.joint.knee.worst_torque_used_fraction);
   // Reported on the terminal and in the table.
   EXPECT_NE(run.err.find("FAILED: "), std::string::npos) << run.err;
   EXPECT_NE(run.out.find("FAILED: the "), std::string::npos) << run.out;

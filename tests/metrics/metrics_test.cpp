@@ -27,7 +27,7 @@ TEST(JointMetrics, ConstantError) {
   EXPECT_NEAR(m.max_abs_error_deg, e_deg, 1e-12);
   EXPECT_EQ(m.settling_time_s, -1.0);  // never inside a 1 deg band
   EXPECT_EQ(m.chattering_kPa_per_s, 0.0);
-  EXPECT_EQ(m.worst_torque_fraction, 0.0);
+  EXPECT_EQ(m.worst_torque_used_fraction, 0.0);
   // Inside a wider band from the first sample.
   EXPECT_EQ(computeJointMetrics(constant(n, units::deg(-e_deg)), constant(n, 0.0), kTs, 3.0).settling_time_s, 0.0);
 }

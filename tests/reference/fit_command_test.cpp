@@ -32,13 +32,14 @@ CommandRun runFitCommand(std::vector<std::string> args) {
   return run;
 }
 
-TEST(FitCommand, PrintsTheSummaryWithTheTorqueMarginAndWritesReferenceCsv) {
+TEST(FitCommand, PrintsTheSummaryWithTheTorqueUsedAndWritesReferenceCsv) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rehabsim_fit_command_test";
   std::filesystem::remove_all(folder);
   const CommandRun run = runFitCommand({"--frequency", "0.5", "--load", "ramp", "-o", folder.string()});
   EXPECT_EQ(run.exit_code, kExitOk) << run.out;
   EXPECT_NE(run.out.find("fit: feasible"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("knee torque margin"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("knee torque used"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("torque margin"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("% of available torque"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("load used for torque    75.44 N"), std::string::npos) << run.out;
   std::ifstream csv(folder / "reference.csv");

@@ -80,7 +80,7 @@ inline RunMetrics syntheticMetrics(const RunRecord& r) {
     x.iae_deg_s = sum1 * r.sample_time_s;
     x.chattering_kPa_per_s = du / (m.window_end_s - m.window_start_s);
     x.settling_time_s = j == Joint::Hip ? 2.345 : -1.0;
-    x.worst_torque_fraction = j == Joint::Hip ? 0.7123 : 0.5567;
+    x.worst_torque_used_fraction = j == Joint::Hip ? 0.7123 : 0.5567;
   }
   return m;
 }
