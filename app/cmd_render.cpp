@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "engine/model/output_settings.h"
 #include "io/run_files.h"
 #include "io/staged_output.h"
 #include "render/run_visuals.h"
@@ -85,9 +86,13 @@ void addRenderCommand(CLI::App& root, Action& action) {
   sub->add_flag("--plots", options->plots, "PNG and SVG plots in plots/");
   sub->add_flag("--report", options->report, "report.html");
   sub->add_flag("--motion", options->motion, "OpenSim motion.mot and pressures.sto");
-  sub->add_option("--width", options->width_px, "Frame width [px]")->check(CLI::Range(16, 8192));
-  sub->add_option("--height", options->height_px, "Frame height [px]")->check(CLI::Range(16, 8192));
-  sub->add_option("--fps", options->frame_rate_Hz, "Frame rate [Hz]")->check(CLI::Range(0.01, 1000.0));
+  // The ranges of the scenario language's output.frame_* (engine/model/output_settings.h).
+  sub->add_option("--width", options->width_px, "Frame width [px]")
+      ->check(CLI::Range(kMinFrameSize_px, kMaxFrameSize_px));
+  sub->add_option("--height", options->height_px, "Frame height [px]")
+      ->check(CLI::Range(kMinFrameSize_px, kMaxFrameSize_px));
+  sub->add_option("--fps", options->frame_rate_Hz, "Frame rate [Hz]")
+      ->check(CLI::Range(kMinFrameRate_Hz, kMaxFrameRate_Hz));
   sub->footer("Without --frames, --plots, --report or --motion: frames, plots and the report.");
   sub->callback([&action, options] { action = [options] { return renderFolder(*options); }; });
 }

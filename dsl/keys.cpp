@@ -546,12 +546,16 @@ void outputKeys(Builder& b) {
     });
   }
   b.add("output.frame_width", [](KeyContext& c) {
-    if (auto v = c.read.whole(c.value(), 16, 8192)) c.state.scenario.output.frame_width_px = static_cast<int>(*v);
+    if (auto v = c.read.whole(c.value(), kMinFrameSize_px, kMaxFrameSize_px)) {
+      c.state.scenario.output.frame_width_px = static_cast<int>(*v);
+    }
   });
   b.add("output.frame_height", [](KeyContext& c) {
-    if (auto v = c.read.whole(c.value(), 16, 8192)) c.state.scenario.output.frame_height_px = static_cast<int>(*v);
+    if (auto v = c.read.whole(c.value(), kMinFrameSize_px, kMaxFrameSize_px)) {
+      c.state.scenario.output.frame_height_px = static_cast<int>(*v);
+    }
   });
-  b.quantity("output.frame_rate", q(dim::kFrequency, "a frequency", "Hz", 1.0, 1.0, 240.0),
+  b.quantity("output.frame_rate", q(dim::kFrequency, "a frequency", "Hz", 1.0, kMinFrameRate_Hz, kMaxFrameRate_Hz),
              [](RunState& s, double v) { s.scenario.output.frame_rate_Hz = v; });
 }
 
