@@ -14,7 +14,13 @@ namespace rehab {
 //  - SMC: k_s in {0, 1, 3, 5, 10, 15, 20, 30} 1/s x input_gain_scale in
 //    {0.5, 0.7, 1, 1.5, 2, 3, 10, 30}: k_s = 20, scale 1.5 (mean RMSE 2.7 deg,
 //    worst |e| 8.5 deg).
-// Measured with the analytic reference; scenarios/tuning/ re-runs the grid.
+// Measured with the analytic reference, on the code of commit ab95659 (which
+// introduced these gains). This comment is the grid search's only record:
+// the tree holds no script or scenario that re-runs it. To re-run it, give
+// `rehabsim batch` a file per c (c1 = c2 = c written out) that sweeps
+// controller.input_gain_scale (SMC: sweep controller.k_s too) over the four
+// conditions with `reference { source = analytic }`; changes to the plant
+// since then move the figures above.
 ControllerGains defaultGains(ControllerKind kind) {
   ControllerGains g;  // Table 1, BSMC: rho 0.025, alpha 0.1, beta 1, gamma 0.5
   switch (kind) {

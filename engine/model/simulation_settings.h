@@ -15,10 +15,10 @@ struct EnumNames<IntegratorKind> {
 struct SimulationSettings {
   double sample_time_s = 0.005;  // Ts: paper section 4 (MyRIO, 5 ms)
   double duration_s = 0.0;       // 0: gait cycles / frequency
-  // Integration between samples: with fixed_steps_per_sample > 0 the
-  // integrator takes that many equal steps per sample (cost independent of the
-  // motion); with 0 it controls its error to `accuracy`. The default and its
-  // measured accuracy: engine/sim/README.md and bench/RESULTS.md.
+  // Integration between samples: fixed_steps_per_sample > 0 equal steps per
+  // sample (cost independent of the motion), 0: error-controlled to `accuracy`.
+  // The default, measured: bench/RESULTS.md ("Integrator choice") and test
+  // Simulation.FixedStepIntegrationIsAccurate (tests/engine/simulation_test.cpp).
   IntegratorKind integrator = IntegratorKind::RungeKutta3;
   int fixed_steps_per_sample = 1;
   double accuracy = 1.0e-5;      // relative accuracy when error-controlled
