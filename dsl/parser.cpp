@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dsl/keys.h"
 #include "dsl/lexer.h"
 #include "dsl/units.h"
 
@@ -30,15 +31,11 @@ bool isKeyword(const std::string& word) {
   return word == "include" || word == "scenario" || word == "sweep" || word == "protocol" || word == "session";
 }
 
-// Names that start a section: an identifier with one of these names after a
-// number is never taken for its unit.
+// Names that start a section (the key table's top-level sections) or a
+// block: an identifier with one of these names after a number is never taken
+// for its unit.
 bool isSectionName(const std::string& word) {
-  static const char* const names[] = {"subject", "exoskeleton", "gait",   "load",      "controller",
-                                      "sensor",  "simulation",  "output", "reference"};
-  for (const char* n : names) {
-    if (word == n) return true;
-  }
-  return isKeyword(word);
+  return isKeyword(word) || KeyTable::instance().isSection(word);  // a word has no '.': top level only
 }
 
 class Parser {
@@ -364,8 +361,9 @@ class Parser {
   }
 
   // After a number: is the next token its unit? A known unit symbol always
-  // is; another name on the same line is too (a misspelt unit), unless it
-  // starts the next entry or section.
+  // is; another name on the same line is too (a misspelt unit, reported as
+  // unknown by the checker), unless it starts the next entry or section:
+  // `name =`, `name.`, `name {`, `name LABEL {` or a section name.
   bool unitFollows() const {
     if (at(TokenKind::Percent)) return true;
     const Token& t = peek();
@@ -373,11 +371,10 @@ class Parser {
     if (t.text == "at" || t.text == "over") return false;
     if (unitSymbol(t.text)) return true;
     const TokenKind next = peek(1).kind;
-    if (next == TokenKind::Equals || next == TokenKind::Dot || next == TokenKind::LBrace ||
-        next == TokenKind::String || next == TokenKind::Identifier) {
-      return false;
-    }
-    return !isSectionName(t.text);
+    if (next == TokenKind::Equals || next == TokenKind::Dot || next == TokenKind::LBrace) return false;
+    const bool labelled_section = (next == TokenKind::String || next == TokenKind::Identifier) &&
+                                  !peek(1).line_start && peek(2).kind == TokenKind::LBrace;
+    return !labelled_section && !isSectionName(t.text);
   }
 
   void parseUnit(UnitExpression& unit) {

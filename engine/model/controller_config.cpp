@@ -2,24 +2,6 @@
 
 namespace rehab {
 
-const char* name(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::Bsmc: return "bsmc";
-    case ControllerKind::Smc: return "smc";
-    case ControllerKind::Pid: return "pid";
-  }
-  return "?";
-}
-
-const char* name(ZetaEstimator estimator) {
-  switch (estimator) {
-    case ZetaEstimator::TimeDelay: return "tde";
-    case ZetaEstimator::Model: return "model";
-    case ZetaEstimator::None: return "none";
-  }
-  return "?";
-}
-
 // Tuning procedure (the same for both sliding-mode controllers): keep Table
 // 1's rho, alpha, beta, gamma; grid-search the gains it does not give, equal
 // for both joints, on the paper's four plant conditions (0.2 / 0.5 Hz x no
@@ -32,7 +14,13 @@ const char* name(ZetaEstimator estimator) {
 //  - SMC: k_s in {0, 1, 3, 5, 10, 15, 20, 30} 1/s x input_gain_scale in
 //    {0.5, 0.7, 1, 1.5, 2, 3, 10, 30}: k_s = 20, scale 1.5 (mean RMSE 2.7 deg,
 //    worst |e| 8.5 deg).
-// Measured with the analytic reference; scenarios/tuning/ re-runs the grid.
+// Measured with the analytic reference, on the code of commit ab95659 (which
+// introduced these gains). This comment is the grid search's only record:
+// the tree holds no script or scenario that re-runs it. To re-run it, give
+// `rehabsim batch` a file per c (c1 = c2 = c written out) that sweeps
+// controller.input_gain_scale (SMC: sweep controller.k_s too) over the four
+// conditions with `reference { source = analytic }`; changes to the plant
+// since then move the figures above.
 ControllerGains defaultGains(ControllerKind kind) {
   ControllerGains g;  // Table 1, BSMC: rho 0.025, alpha 0.1, beta 1, gamma 0.5
   switch (kind) {

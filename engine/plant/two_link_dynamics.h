@@ -17,7 +17,7 @@ namespace rehab {
 //   g2  = g m2 (px cos(q1+q2) - py sin(q1+q2))
 // and a vertical load F at distance dL from the knee along the shank:
 //   tau_load = -F [L1 sin q1 + dL sin(q1+q2), dL sin(q1+q2)].
-// Used by the controllers' nominal model, the torque margin, the reference
+// Used by the controllers' nominal model, the torque-used check, the reference
 // fit's inverse dynamics, and as the oracle of the Simbody model's tests.
 struct JointVector {
   double hip = 0.0;

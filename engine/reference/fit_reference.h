@@ -64,7 +64,7 @@ struct FitResult {
 // cycle and by how much, as found on the fit of the shape alone. Relax: the
 // largest amplitude scale about the range mid-points that fits (bisection to
 // 1/128) is used and reported. An infeasible result's summary describes the
-// fit of the shape alone (its torque margin shows how far off the limits are). Never throws for a scenario that cannot be
+// fit of the shape alone (its torque used shows how far off the limits are). Never throws for a scenario that cannot be
 // fitted; throws std::logic_error on programming errors.
 FitResult fitReference(const Scenario& scenario, const GaitProfile& profile);
 

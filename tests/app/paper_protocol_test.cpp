@@ -126,8 +126,8 @@ TEST(PaperProtocol, MetricsAreBitIdenticalToTheGoldenFileAndFoldersHoldTheScenar
     for (Joint j : kJoints) {
       EXPECT_TRUE(std::isfinite(m.joint[j].rmse_deg)) << name(j);
       EXPECT_LT(m.joint[j].max_abs_error_deg, 20.0) << name(j);
-      EXPECT_LE(m.joint[j].worst_torque_fraction, 0.8) << name(j);
-      EXPECT_GT(m.joint[j].worst_torque_fraction, 0.0) << name(j);
+      EXPECT_LE(m.joint[j].worst_torque_used_fraction, 0.8) << name(j);
+      EXPECT_GT(m.joint[j].worst_torque_used_fraction, 0.0) << name(j);
     }
   }
 

@@ -47,13 +47,14 @@ std::string readText(const fs::path& file) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-TEST(FitCommand, PrintsTheSummaryWithTheTorqueMarginAndWritesReferenceCsv) {
+TEST(FitCommand, PrintsTheSummaryWithTheTorqueUsedAndWritesReferenceCsv) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rehabsim_fit_command_test";
   std::filesystem::remove_all(folder);
   const CommandRun run = runFitCommand({"--frequency", "0.5", "--load", "ramp", "-o", folder.string()});
   EXPECT_EQ(run.exit_code, kExitOk) << run.out;
   EXPECT_NE(run.out.find("fit: feasible"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("knee torque margin"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("knee torque used"), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("torque margin"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("% of available torque"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("load used for torque    75.44 N"), std::string::npos) << run.out;
   std::ifstream csv(folder / "reference.csv");
@@ -78,7 +79,7 @@ TEST(FitCommand, InfeasibleScenarioFailsWithoutOutput) {
   EXPECT_EQ(run.exit_code, kExitFailure);
   EXPECT_NE(run.out.find("fit: INFEASIBLE"), std::string::npos) << run.out;
   // The summary of the shape's fit still shows how far off the limits are.
-  EXPECT_NE(run.out.find("knee torque margin"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("knee torque used"), std::string::npos) << run.out;
   // The reference stage's own message, as `run` and `batch` report it.
   EXPECT_NE(run.err.find("rehabsim fit: default: BSMC, 0.2 Hz, no load: reference fit infeasible: the gait (amplitude scale 1.000) cannot "
                          "be fitted within the limits: "),
