@@ -10,6 +10,7 @@
 #include "app/commands.h"
 #include "app/scenario_options.h"
 #include "engine/reference/fit_reference.h"
+#include "engine/reference/sample_reference.h"
 #include "io/gait_loader.h"
 #include "io/reference_csv.h"
 #include "io/staged_output.h"
@@ -64,8 +65,9 @@ int runFit(const FitOptions& o) {
   }
   if (!o.output.empty()) {
     io::StagedOutput out(o.output);
-    out.writeText("reference.csv",
-                  io::referenceCsv(*fit.reference, scenario.duration_s(), scenario.simulation.sample_time_s));
+    const ReferenceSamples samples =
+        sampleReference(*fit.reference, scenario.duration_s(), scenario.simulation.sample_time_s);
+    out.writeText("reference.csv", io::referenceCsv(samples));
     out.commit();
     std::cout << "wrote " << (std::filesystem::path(o.output) / "reference.csv").string() << "\n";
   }

@@ -4,6 +4,7 @@
 
 #include "engine/reference/analytic_reference.h"
 #include "engine/reference/fit_reference.h"
+#include "engine/reference/sample_reference.h"
 #include "io/gait_loader.h"
 #include "io/reference_csv.h"
 
@@ -41,8 +42,9 @@ ReferenceStage buildReference(const Scenario& scenario) {
 
 void writeReferenceFiles(const Scenario& scenario, const ReferenceStage& stage, io::StagedOutput& out) {
   if (!scenario.output.reference) return;
-  out.writeText("reference.csv",
-                io::referenceCsv(*stage.reference, scenario.duration_s(), scenario.simulation.sample_time_s));
+  const ReferenceSamples samples =
+      sampleReference(*stage.reference, scenario.duration_s(), scenario.simulation.sample_time_s);
+  out.writeText("reference.csv", io::referenceCsv(samples));
   nlohmann::ordered_json summary = nlohmann::ordered_json::object();
   for (const auto& [label, value] : stage.summary_rows) summary[label] = value;
   out.writeText("fit_summary.json", summary.dump(2) + "\n");

@@ -9,33 +9,28 @@
 namespace rehab::io {
 namespace {
 
-// y(t) = t^2 rad on the hip, -t on the knee: easy to check by hand.
-class Parabola final : public Reference {
- public:
-  ReferencePoint at(Joint joint, double t) const override {
-    return joint == Joint::Hip ? ReferencePoint{t * t, 2 * t, 2.0} : ReferencePoint{-t, -1.0, 0.0};
-  }
-  double period_s() const override { return 1.0; }
-};
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
 
 TEST(ReferenceCsv, OneRowPerSampleInDegrees) {
-  const std::string csv = referenceCsv(Parabola{}, 0.01, 0.005);
-  std::istringstream in(csv);
-  std::string header, row;
-  std::getline(in, header);
-  EXPECT_EQ(header,
+  // y(t) = t^2 rad on the hip, -t on the knee, at t = 0.01 s: easy to check by hand.
+  ReferenceSamples samples(2);
+  samples[1].time_s = 0.01;
+  samples[1].joint.hip = {1e-4, 0.02, 2.0};
+  samples[1].joint.knee = {-0.01, -1.0, 0.0};
+  const std::vector<std::string> rows = lines(referenceCsv(samples));
+  ASSERT_EQ(rows.size(), 3u);  // the header, then one row per sample
+  EXPECT_EQ(rows[0],
             "time_s,hip_angle_deg,hip_velocity_deg_s,hip_acceleration_deg_s2,knee_angle_deg,knee_velocity_deg_s,"
             "knee_acceleration_deg_s2");
-  int rows = 0;
-  std::string last;
-  while (std::getline(in, row)) {
-    ++rows;
-    last = row;
-  }
-  EXPECT_EQ(rows, 3);  // t = 0, 0.005, 0.01
+  EXPECT_EQ(rows[1], "0.000000,0,0,0,0,0,0");
   double t, a, v, acc, ka, kv, kacc;
   char comma;
-  std::istringstream fields(last);
+  std::istringstream fields(rows[2]);
   fields >> t >> comma >> a >> comma >> v >> comma >> acc >> comma >> ka >> comma >> kv >> comma >> kacc;
   EXPECT_DOUBLE_EQ(t, 0.01);
   EXPECT_NEAR(a, 1e-4 * units::kRadToDeg, 1e-10);  // 9 significant digits
@@ -46,8 +41,8 @@ TEST(ReferenceCsv, OneRowPerSampleInDegrees) {
   EXPECT_EQ(kacc, 0.0);
 }
 
-TEST(ReferenceCsv, RejectsAZeroSampleTime) {
-  EXPECT_THROW(referenceCsv(Parabola{}, 1.0, 0.0), std::invalid_argument);
+TEST(ReferenceCsv, AnEmptyTableIsTheHeaderAlone) {
+  EXPECT_EQ(lines(referenceCsv({})).size(), 1u);
 }
 
 }  // namespace
