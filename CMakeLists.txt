@@ -48,8 +48,30 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
-# Project-wide include root: #include "engine/...", "dsl/...", "io/..."
+# The source root: data paths (scenarios/, gait_data/) and the include links below.
 set(REHABSIM_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Each library has its own include root, holding only its own folders:
+#   rehabsim_include_interface(TARGET SCOPE FOLDER...)
+# links each FOLDER of the sources (e.g. engine/model) into
+# <build>/include/TARGET/FOLDER and makes <build>/include/TARGET an include
+# root of TARGET. #include "engine/model/subject.h" then resolves only in a
+# target that links rehabsim_model, so an include against the layers
+# (engine/model including io/, render including engine/plant, ...) does not
+# compile; the `layering` test (tests/layering) names the rule it breaks.
+function(rehabsim_include_interface target scope)
+  set(include_root ${CMAKE_BINARY_DIR}/include/${target})
+  foreach(folder ${ARGN})
+    if(NOT IS_DIRECTORY ${REHABSIM_ROOT}/${folder})
+      message(FATAL_ERROR "rehabsim_include_interface(${target}): no folder ${folder} in the sources")
+    endif()
+    get_filename_component(parent ${include_root}/${folder} DIRECTORY)
+    file(MAKE_DIRECTORY ${parent})
+    file(REMOVE ${include_root}/${folder})  # the link only, never what it points to
+    file(CREATE_LINK ${REHABSIM_ROOT}/${folder} ${include_root}/${folder} SYMBOLIC)
+  endforeach()
+  target_include_directories(${target} ${scope} ${include_root})
+endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(dsl)

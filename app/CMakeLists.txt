@@ -1,10 +1,14 @@
 # The `rehabsim` command. Every app/*.cpp except main.cpp goes into a library
 # so the tests can drive the commands in-process; main.cpp only dispatches.
+# The top layer: it sees every library. CLI11 is in its headers
+# (commands.h); TBB and JSON are used inside it only.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(rehabsim_app_lib STATIC ${APP_SOURCES})
-target_include_directories(rehabsim_app_lib PUBLIC ${REHABSIM_ROOT})
-target_link_libraries(rehabsim_app_lib PUBLIC rehabsim_engine rehabsim_dsl rehabsim_io CLI11::CLI11 TBB::tbb Threads::Threads)
+rehabsim_include_interface(rehabsim_app_lib PUBLIC app)
+target_link_libraries(rehabsim_app_lib
+  PUBLIC rehabsim_engine rehabsim_dsl rehabsim_io rehabsim_model CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb Threads::Threads)
 if(TARGET rehabsim_render)
   target_link_libraries(rehabsim_app_lib PUBLIC rehabsim_render)
 endif()

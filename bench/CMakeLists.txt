@@ -3,6 +3,6 @@ file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source ${BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE rehabsim_app_lib benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE REHABSIM_SOURCE_DIR="${REHABSIM_ROOT}")
+  # render_bench draws the tests' synthetic run (tests/render/synthetic_run.h).
+  target_link_libraries(${name} PRIVATE rehabsim_app_lib rehabsim_test_support benchmark::benchmark)
 endforeach()

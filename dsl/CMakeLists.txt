@@ -15,5 +15,5 @@ set(REHABSIM_EMBEDDED_DEFAULT_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/embedded_default.cpp.in ${REHABSIM_EMBEDDED_DEFAULT_CPP} @ONLY)
 
 add_library(rehabsim_dsl STATIC ${DSL_SOURCES} ${REHABSIM_EMBEDDED_DEFAULT_CPP})
-target_include_directories(rehabsim_dsl PUBLIC ${REHABSIM_ROOT})
+rehabsim_include_interface(rehabsim_dsl PUBLIC dsl)  # sees dsl/ and, through rehabsim_model, engine/model
 target_link_libraries(rehabsim_dsl PUBLIC rehabsim_model)

@@ -3,13 +3,28 @@
 # find scenarios and data files.
 include(GoogleTest)
 
-set(REHABSIM_TEST_LIBRARIES rehabsim_engine rehabsim_dsl rehabsim_io)
-if(TARGET rehabsim_render)
-  list(APPEND REHABSIM_TEST_LIBRARIES rehabsim_render)
-endif()
-if(TARGET rehabsim_app_lib)
-  list(APPEND REHABSIM_TEST_LIBRARIES rehabsim_app_lib)
-endif()
+# What each area tests, and so links (with what that library exposes): a test
+# of a layer sees that layer and those below it, nothing above. A new folder
+# of tests must say here what it tests.
+set(REHABSIM_TESTS_LINK_dsl rehabsim_dsl)
+set(REHABSIM_TESTS_LINK_io rehabsim_io)
+set(REHABSIM_TESTS_LINK_render rehabsim_render rehabsim_io nlohmann_json::nlohmann_json)
+set(REHABSIM_TESTS_LINK_engine rehabsim_engine)
+set(REHABSIM_TESTS_LINK_control rehabsim_engine)
+set(REHABSIM_TESTS_LINK_metrics rehabsim_engine)
+# The reference fit is tested on the paper's gait recording, which io/ loads
+# (tests/reference/paper_conditions.h); io does not depend on the engine.
+set(REHABSIM_TESTS_LINK_reference rehabsim_engine rehabsim_io)
+set(REHABSIM_TESTS_LINK_app rehabsim_app_lib)
+set(REHABSIM_TESTS_LINK_batch rehabsim_app_lib)
+
+# Test helpers are included as "tests/AREA/helper.h" (or by their bare name
+# from their own folder): the include root of rehabsim_test_support holds tests/.
+add_library(rehabsim_test_support INTERFACE)
+rehabsim_include_interface(rehabsim_test_support INTERFACE tests)
+target_compile_definitions(rehabsim_test_support INTERFACE
+  REHABSIM_SOURCE_DIR="${REHABSIM_ROOT}"
+  REHABSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 file(GLOB TEST_FOLDERS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(folder ${TEST_FOLDERS})
@@ -17,19 +32,20 @@ foreach(folder ${TEST_FOLDERS})
     get_filename_component(area ${folder} NAME)
     file(GLOB_RECURSE area_sources CONFIGURE_DEPENDS ${folder}/*_test.cpp)
     if(area_sources)
+      if(NOT DEFINED REHABSIM_TESTS_LINK_${area})
+        message(FATAL_ERROR "tests/${area}: set REHABSIM_TESTS_LINK_${area} in tests/CMakeLists.txt to the libraries it tests")
+      endif()
       set(target rehabsim_${area}_tests)
       add_executable(${target} ${area_sources})
-      target_link_libraries(${target} PRIVATE ${REHABSIM_TEST_LIBRARIES} GTest::gtest GTest::gtest_main Threads::Threads)
-      target_compile_definitions(${target} PRIVATE
-        REHABSIM_SOURCE_DIR="${REHABSIM_ROOT}"
-        REHABSIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+      target_link_libraries(${target} PRIVATE ${REHABSIM_TESTS_LINK_${area}} rehabsim_test_support
+                            GTest::gtest GTest::gtest_main Threads::Threads)
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
     endif()
   endif()
 endforeach()
 
-# Extra ctest entries (shell-level tests, fuzz runs) live in CMake files named
-# tests/<area>/tests.cmake.
+# Extra ctest entries (shell-level tests, fuzz runs, the layering check) live
+# in CMake files named tests/<area>/tests.cmake.
 file(GLOB EXTRA_TEST_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
 foreach(extra ${EXTRA_TEST_FILES})
   include(${extra})

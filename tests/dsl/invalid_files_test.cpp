@@ -1,13 +1,11 @@
 // Every tests/dsl/invalid/NAME.rehab gives exactly the diagnostics of
-// NAME.expected, byte for byte, through the library and through
-// `rehabsim check` (in-process).
+// NAME.expected, byte for byte, through the library (`rehabsim check`
+// prints the same: tests/app/check_command_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <sstream>
 #include <vector>
 
-#include "app/cmd_check.h"
 #include "test_support.h"
 
 namespace rehab::dsl {
@@ -44,24 +42,6 @@ TEST(InvalidFiles, DiagnosticsMatchExpectedByteForByte) {
     EXPECT_FALSE(expected.empty()) << name;
     // Only warnings_only.rehab is free of errors; every other file must fail.
     EXPECT_EQ(result.ok(), name == "warnings_only") << name;
-  }
-}
-
-TEST(InvalidFiles, CheckCommandPrintsTheSameAndFails) {
-  testing::WorkingDirectory here(invalidDir());
-  for (const std::string& name : invalidNames()) {
-    std::ostringstream out, err;
-    const int code = app::checkScenarioFiles({name + ".rehab"}, {}, out, err);
-    const std::string expected = readText(name + ".expected");
-    ASSERT_GE(err.str().size(), name == "warnings_only" ? expected.size() : expected.size() + 1) << name;
-    EXPECT_EQ(err.str().substr(0, expected.size()), expected) << name;
-    if (name == "warnings_only") {
-      EXPECT_EQ(code, 0);
-      EXPECT_EQ(out.str(), "warnings_only.rehab: OK, 1 run, 3 warnings\n");
-    } else {
-      EXPECT_EQ(code, 1) << name;
-      EXPECT_EQ(out.str(), "") << name;
-    }
   }
 }
 

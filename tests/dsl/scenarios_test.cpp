@@ -1,15 +1,12 @@
 // Every file in scenarios/ checks without errors; the built-in default equals
-// scenarios/default.rehab; the key documentation and the built-in gait names
-// stay in step with the code.
+// scenarios/default.rehab; the key documentation stays in step with the code
+// (the built-in gait names: tests/app/check_command_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <sstream>
 
-#include "app/cmd_check.h"
 #include "dsl/embedded_default.h"
 #include "dsl/keys.h"
-#include "io/gait_loader.h"
 #include "test_support.h"
 
 namespace rehab::dsl {
@@ -36,21 +33,6 @@ TEST(Scenarios, EveryFileChecksWithoutErrors) {
     EXPECT_FALSE(r.runs.empty()) << file;
     for (const ScenarioRun& run : r.runs) EXPECT_TRUE(run.valid) << run.id;
   }
-}
-
-TEST(Scenarios, CheckCommandSummarisesEachFile) {
-  std::ostringstream out, err;
-  const std::string paper = (sourceDir() / "scenarios/paper.rehab").string();
-  const std::string single = (sourceDir() / "scenarios/paper/bsmc_0.2hz_noload.rehab").string();
-  EXPECT_EQ(app::checkScenarioFiles({paper, single}, {}, out, err), 0);
-  EXPECT_EQ(out.str(), paper + ": OK, 8 runs, 1 warning\n" + single + ": OK, 1 run\n");
-  // The warning of the paper: its ramp exceeds a 70 kg subject's rated load.
-  EXPECT_NE(err.str().find("warning: the load peaks at 75.44 N, above the rated load of 56.35 N"), std::string::npos);
-
-  std::ostringstream out2, err2;
-  EXPECT_EQ(app::checkScenarioFiles({single}, {"gait.frequency=9Hz"}, out2, err2), 1);
-  EXPECT_EQ(out2.str(), "");
-  EXPECT_NE(err2.str().find(single + ": 1 error\n"), std::string::npos);
 }
 
 TEST(Scenarios, PaperFilesUseTableOneGains) {
@@ -113,10 +95,6 @@ TEST(Keys, EveryKeyIsDocumented) {
     }
     EXPECT_TRUE(found) << k.key << " is not in dsl/KEYS.md";
   }
-}
-
-TEST(Keys, BuiltinGaitProfilesMatchTheLoader) {
-  EXPECT_EQ(builtinGaitProfiles(), io::builtinGaitProfileNames());
 }
 
 }  // namespace
