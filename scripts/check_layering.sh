@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# Checks that every #include of the project goes down the layers:
+#
+#   app -> render -> io -> engine/model
+#   dsl -> engine/model
+#   engine (pam, plant, control, reference, sim, metrics) -> engine/model
+#
+# A file may include, of the project's folders, only:
+#   engine/model/*  engine/model
+#   engine/*        engine/* (engine/model included)
+#   dsl/*           dsl, engine/model
+#   io/*            io, engine/model
+#   render/*        render, io, engine/model
+#   app/*           app and every library (not tests/ or bench/)
+# tests/ and bench/ are not checked here: their link lists and include roots
+# (tests/CMakeLists.txt, bench/CMakeLists.txt) limit what they can use.
+#
+# Usage: scripts/check_layering.sh [SOURCE_ROOT]   (default: this script's tree)
+# Prints one line per wrong include, "FILE:LINE: ..." with the rule it
+# breaks, and exits 1 if there is any, 0 if there is none, 2 on a usage error.
+# Plain bash, find and grep: no other tool needed.
+set -uo pipefail
+export LC_ALL=C  # one file order (and so one report) whatever the locale
+
+if [ $# -gt 1 ]; then
+  echo "usage: check_layering.sh [SOURCE_ROOT]" >&2
+  exit 2
+fi
+root="${1:-$(cd "$(dirname "$0")/.." && pwd)}"
+if [ ! -d "$root" ]; then
+  echo "check_layering: $root is not a folder" >&2
+  exit 2
+fi
+cd "$root" || exit 2
+
+# layer_of PATH: sets `layer` to the layer of a project path from its leading
+# folders, or to "" when the path is not in a layer. (Functions set variables
+# instead of printing them so that no include costs a subshell.)
+layer_of() {
+  case "$1" in
+    engine/model/*) layer="engine/model" ;;
+    engine/*) layer="engine" ;;
+    dsl/* | io/* | render/* | app/* | tests/* | bench/*) layer="${1%%/*}" ;;
+    *) layer="" ;;
+  esac
+}
+
+# allowed_for LAYER: sets `allowed` (the layers it may include, space
+# separated) and `rule` (the rule in words).
+allowed_for() {
+  case "$1" in
+    engine/model) allowed="engine/model"
+      rule="engine/model includes nothing of the project outside engine/model" ;;
+    engine) allowed="engine engine/model"
+      rule="engine includes only engine/*" ;;
+    dsl) allowed="dsl engine/model"
+      rule="dsl includes only dsl/ and engine/model/ (dsl -> engine/model)" ;;
+    io) allowed="io engine/model"
+      rule="io includes only io/ and engine/model/ (io -> engine/model)" ;;
+    render) allowed="render io engine/model"
+      rule="render includes only render/, io/ and engine/model/ (render -> io -> engine/model)" ;;
+    app) allowed="app render io dsl engine engine/model"
+      rule="app includes the libraries, not tests/ or bench/" ;;
+    *) allowed="" rule="" ;;
+  esac
+}
+
+# normalise PATH: sets `normal` to PATH with "." parts dropped and ".." resolved.
+normalise() {
+  local IFS=/ part
+  local -a out=()
+  for part in $1; do
+    case "$part" in
+      "" | .) ;;
+      ..) if [ ${#out[@]} -gt 0 ]; then unset 'out[${#out[@]}-1]'; else out+=(..); fi ;;
+      *) out+=("$part") ;;
+    esac
+  done
+  normal="${out[*]}"
+}
+
+# target_of FILE NAME: sets `target` to the project path that `#include NAME`
+# in FILE names, or "" for a system or external header. "engine/...",
+# "io/..." etc. are from the source root; any other name is relative to the
+# including file when such a file exists there.
+target_of() {
+  layer_of "$2"
+  if [ -n "$layer" ]; then
+    target="$2"
+    return
+  fi
+  normalise "${1%/*}/$2"
+  layer_of "$normal"
+  if [ -n "$layer" ] && [ -f "$normal" ]; then target="$normal"; else target=""; fi
+}
+
+mapfile -d '' files < <(find engine dsl io render app -type f \
+  \( -name '*.h' -o -name '*.hpp' -o -name '*.cpp' -o -name '*.cc' -o -name '*.inc' -o -name '*.in' \) \
+  -print0 2>/dev/null | sort -z)
+if [ ${#files[@]} = 0 ]; then
+  echo "check_layering: no source file under $root (engine/, dsl/, io/, render/, app/)" >&2
+  exit 2
+fi
+
+include_pattern='^([^:]+):([0-9]+):[[:space:]]*#[[:space:]]*include[[:space:]]*["<]([^">]+)[">]'
+status=0
+# One grep over all files: "FILE:LINE:TEXT" for every include line.
+while IFS= read -r hit; do
+  [[ "$hit" =~ $include_pattern ]] || continue
+  file="${BASH_REMATCH[1]}" line="${BASH_REMATCH[2]}" name="${BASH_REMATCH[3]}"
+  layer_of "$file"
+  allowed_for "$layer"
+  [ -n "$allowed" ] || continue
+  target_of "$file" "$name"
+  [ -n "$target" ] || continue
+  layer_of "$target"
+  case " $allowed " in
+    *" $layer "*) ;;
+    *)
+      echo "$file:$line: includes \"$name\" (layer $layer): $rule"
+      status=1
+      ;;
+  esac
+done < <(grep -H -n -E '^[[:space:]]*#[[:space:]]*include' "${files[@]}")
+
+if [ $status = 0 ]; then
+  echo "layering: ${#files[@]} files, every include goes down the layers"
+else
+  echo "layering: wrong includes found (the rules are at the top of scripts/check_layering.sh)"
+fi
+exit $status

@@ -1,0 +1,3 @@
+#pragma once
+// Right: a sibling by its bare name.
+#include "keys.h"

@@ -1,0 +1,3 @@
+#pragma once
+// Right: a relative path that stays in engine/.
+#include "../sim/loop.h"

@@ -1,0 +1,3 @@
+#pragma once
+// Right: no project include.
+#include <array>

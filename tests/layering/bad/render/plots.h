@@ -1,0 +1,3 @@
+#pragma once
+// Right.
+#include "io/gait_table.h"
