@@ -26,9 +26,18 @@ option(REHABSIM_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # headers with NDEBUG set gets a different object layout and crashes. So no
 # build type of this project defines NDEBUG.
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
-set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
 set(CMAKE_C_FLAGS_RELEASE "-O2")
-set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g")
+if(REHABSIM_SANITIZE)
+  # The sanitizer pass of scripts/test.sh: -O1 is what ASan is meant to run
+  # at (the checks stay exact, the stack traces readable) and it compiles much
+  # faster than -O2; -g1 keeps function names and line tables for the
+  # reports without full debug info.
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O1 -g1")
+else()
+  set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g")
+  set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 -g")
+endif()
 add_compile_options(-Wall -Wextra)
 if(REHABSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
