@@ -5,6 +5,7 @@
 #include "app/fit_summary_rows.h"
 #include "engine/reference/analytic_reference.h"
 #include "engine/reference/fit_reference.h"
+#include "engine/reference/sample_reference.h"
 #include "io/fit_summary_json.h"
 #include "io/gait_loader.h"
 #include "io/reference_csv.h"
@@ -46,8 +47,9 @@ ReferenceStage buildReference(const Scenario& scenario) {
 
 void writeReferenceFiles(const Scenario& scenario, const ReferenceStage& stage, io::StagedOutput& out) {
   if (!stage.ok) throw std::logic_error("writeReferenceFiles: the reference stage failed");
-  out.writeText(io::run_folder::kReference,
-                io::referenceCsv(*stage.reference, scenario.duration_s(), scenario.simulation.sample_time_s));
+  const ReferenceSamples samples =
+      sampleReference(*stage.reference, scenario.duration_s(), scenario.simulation.sample_time_s);
+  out.writeText(io::run_folder::kReference, io::referenceCsv(samples));
   out.writeText(io::run_folder::kFitSummary, io::fitSummaryJson(stage.summary));
 }
 

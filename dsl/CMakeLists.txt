@@ -23,5 +23,5 @@ rehabsim_embed_scenario(embeddedDefaultScenario default.rehab)
 rehabsim_embed_scenario(embeddedPaperScenario paper.rehab)
 
 add_library(rehabsim_dsl STATIC ${DSL_SOURCES} ${REHABSIM_EMBEDDED_SOURCES})
-target_include_directories(rehabsim_dsl PUBLIC ${REHABSIM_ROOT})
+rehabsim_include_interface(rehabsim_dsl PUBLIC dsl)  # sees dsl/ and, through rehabsim_model, engine/model
 target_link_libraries(rehabsim_dsl PUBLIC rehabsim_model)
