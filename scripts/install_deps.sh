@@ -11,6 +11,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libtbb-dev
   clang libclang-rt-14-dev
   chromium fonts-dejavu-core      # the report test opens report.html headless; plot and frame text
+  slurm-wlm munge                 # the slurm test starts a one-node cluster (tests/batch/slurm_cluster_test.sh)
 )
 
 missing=()
