@@ -25,3 +25,14 @@ if(TARGET rehabsim)
                    batch_bad_shard ${CMAKE_CURRENT_BINARY_DIR}/batch_bad_shard_work
            WORKING_DIRECTORY ${REHABSIM_ROOT})
 endif()
+
+# A real single-node Slurm cluster, started and stopped by the test (munged,
+# slurmctld, slurmd, as root, all files in a temporary folder): sbatch
+# --array=1-3 scripts/slurm_array.sh, then rehabsim merge must equal the
+# unsharded summary byte for byte. Never skipped: without Slurm it fails
+# (scripts/install_deps.sh installs slurm-wlm and munge).
+if(TARGET rehabsim)
+  add_test(NAME slurm_cluster_array_merge
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/slurm_cluster_test.sh $<TARGET_FILE:rehabsim> ${REHABSIM_ROOT})
+  set_tests_properties(slurm_cluster_array_merge PROPERTIES TIMEOUT 300)
+endif()
