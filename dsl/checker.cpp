@@ -158,7 +158,7 @@ void checkActuators(RunState& s, const SourceLocation& fallback, Diagnostics& d)
 // the run ends up with (a sweep may change the kind after the gains).
 void fillDefaultGains(RunState& s) {
   ControllerConfig& c = s.scenario.controller;
-  const ControllerGains defaults = defaultGains(c.kind);
+  const ControllerGains defaults = defaultGains(c.kind, s.scenario.exoskeleton.setup);
   const std::vector<GainField>& fields = controllerGainFields();
   for (Joint j : kJoints) {
     for (std::size_t i = 0; i < fields.size(); ++i) {

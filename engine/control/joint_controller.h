@@ -1,10 +1,25 @@
 #pragma once
+#include <cstddef>
 #include <memory>
 
 #include "engine/model/controller_config.h"
 #include "engine/reference/reference.h"
 
 namespace rehab {
+
+// The other joint of the leg as the nominal two-link model couples it to this
+// one. Row j of M q'' = tau - bias reads
+//   q_j'' = zeta'_j + lambda u_j - kappa q_k'',   kappa = M_jk / M_jj,
+// so the zeta of the per-joint plant holds -kappa q_k'', which changes as fast
+// as the other joint's command (M_jk^2 / (M_jj M_kk) is about 0.7 on both
+// set-ups). The estimators take that part out of the estimate and predict it
+// from the other joint's reference acceleration (ZetaHat).
+// kappa = 0: no coupling (one joint alone, SPEC section 9's plant).
+struct JointCoupling {
+  double inertia_ratio = 0.0;                       // kappa = M_jk / M_jj [-], at the measured pose
+  double other_previous_acceleration_rad_s2 = 0.0;  // a_k(k-1), measured like a_j(k-1)
+  double other_reference_acceleration_rad_s2 = 0.0; // y*_k''(k)
+};
 
 // What one joint's controller sees at sample k (SPEC sections 7 and 9). The
 // simulation fills it; controllers are plain objects, testable without
@@ -21,11 +36,19 @@ struct ControlInput {
   // Nominal input gain of the discrete plant y2 = zeta + lambda u:
   // dT/d(dP) / M_jj [rad/s^2 per Pa], evaluated by the caller.
   double lambda_nominal = 0.0;
-  // Nominal-model zeta with dP = 0 [rad/s^2] (used by ZetaEstimator::Model).
+  // Nominal-model zeta with dP = 0 [rad/s^2] (used by ZetaEstimator::Model):
+  // zeta'_j, without the coupling term -kappa q_k'' (see JointCoupling).
   double zeta_model_rad_s2 = 0.0;
   // Saturation of u = dP so both muscle pressures stay within the valve limits.
   double command_min_Pa = 0.0;
   double command_max_Pa = 0.0;
+  // The nominal valves of this joint (SPEC section 4): the dead time in whole
+  // samples and the first-order time constant [s]; 0 and 0 = the command acts
+  // at once, SPEC section 9's discrete plant. The time-delay estimate needs
+  // them to know which command is acting (NominalValve).
+  std::size_t valve_dead_time_samples = 0;
+  double valve_time_constant_s = 0.0;
+  JointCoupling coupling;
 };
 
 // A sampled controller of one joint: called once per sample, returns the

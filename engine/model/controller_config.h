@@ -1,4 +1,5 @@
 #pragma once
+#include "engine/model/exoskeleton.h"
 #include "engine/model/joint.h"
 
 namespace rehab {
@@ -31,11 +32,13 @@ struct ControllerGains {
   double input_gain_scale = 1.0;
 };
 
-// Default gains of each controller kind on the default exoskeleton: Table 1
-// of the paper for rho, alpha, beta, gamma, and for the gains Table 1 does
-// not give (c1, c2, k_s, input_gain_scale) the result of the tuning procedure
-// documented in controller_config.cpp.
-ControllerGains defaultGains(ControllerKind kind);
+// Default gains of each controller kind on the default exoskeleton, per
+// set-up (the worn leg is 4-5 times the bench's inertia with the same muscle
+// damping, so the valve lag limits it to softer gains): Table 1 of the paper
+// for rho, alpha, beta, gamma, and for the gains Table 1 does not give (c1,
+// c2, k_s, input_gain_scale) the result of the procedure documented in
+// controller_config.cpp.
+ControllerGains defaultGains(ControllerKind kind, Setup setup = Setup::Bench);
 
 struct ControllerConfig {
   ControllerKind kind = ControllerKind::Bsmc;

@@ -84,8 +84,7 @@ class ClosedLoop {
       sample.load_N = scenario_.load.magnitude_N(t);
       PerJoint<AngleEstimate> measured;
       for (Joint j : kJoints) measured[j] = sensors_[j]->sample(plant_.angle_rad(state, j));
-      PerJoint<double> applied;
-      for (Joint j : kJoints) applied[j] = controlJoint(j, state, t, measured, sample.joint[j]);
+      const PerJoint<double> applied = control(state, t, measured, sample);
       result.record.samples.push_back(sample);
       if (progress && k % progress_every == 0) progress(static_cast<double>(k) / samples);
       if (k == samples) break;
@@ -130,14 +129,23 @@ class ClosedLoop {
     return r;
   }
 
-  // One joint at sample k: measure, compute u(k), record. Returns the command
-  // that reaches the valve now, u(k - d).
-  double controlJoint(Joint j, const State& state, double t, const PerJoint<AngleEstimate>& both,
-                      JointSampleRecord& out) {
-    const JointActuator& a = actuator(j);
-    const double angle = plant_.angle_rad(state, j);
-    const AngleEstimate& measured = both[j];
+  // Sample k: each joint's input, its command u(k), the record. Returns the
+  // commands that reach the valves now, u(k - d).
+  PerJoint<double> control(const State& state, double t, const PerJoint<AngleEstimate>& measured, RunSample& sample) {
+    PerJoint<double> at_valve;
+    for (Joint j : kJoints) {
+      const ControlInput in = controlInput(j, t, measured);
+      const double u = controllers_[j]->command_Pa(in);
+      record(j, state, in, measured[j], u, sample.joint[j]);
+      at_valve[j] = dead_time_[j]->push(u);
+    }
+    return at_valve;
+  }
 
+  static Joint other(Joint j) { return j == Joint::Hip ? Joint::Knee : Joint::Hip; }
+
+  ControlInput controlInput(Joint j, double t, const PerJoint<AngleEstimate>& both) const {
+    const AngleEstimate& measured = both[j];
     ControlInput in;
     in.time_s = t;
     in.sample_time_s = Ts_;
@@ -158,8 +166,19 @@ class ClosedLoop {
     in.zeta_model_rad_s2 = nominalDriftAcceleration(j, both);
     in.command_min_Pa = limits_[j].min_Pa;
     in.command_max_Pa = limits_[j].max_Pa;
-    const double u = controllers_[j]->command_Pa(in);
+    in.valve_dead_time_samples = dead_time_[j]->delaySamples();
+    in.valve_time_constant_s = actuator(j).valve.time_constant_s;
+    const MassMatrix M = massMatrix(leg_, both.knee.angle_rad);
+    in.coupling.inertia_ratio = M.m12 / (j == Joint::Hip ? M.m11 : M.m22);
+    in.coupling.other_previous_acceleration_rad_s2 = both[other(j)].previous_acceleration_rad_s2;
+    in.coupling.other_reference_acceleration_rad_s2 = reference_.at(other(j), t).acceleration_rad_s2;
+    return in;
+  }
 
+  void record(Joint j, const State& state, const ControlInput& in, const AngleEstimate& measured, double u,
+              JointSampleRecord& out) const {
+    const JointActuator& a = actuator(j);
+    const double angle = plant_.angle_rad(state, j);
     const Vector& P = plant_.muscles().pressures_Pa(state);
     const double Pa = P[2 * index(j)];
     const double Pp = P[2 * index(j) + 1];
@@ -178,7 +197,6 @@ class ClosedLoop {
     out.torque_min_Nm = envelope.min_Nm;
     out.anterior_contraction_m = kin.anterior_contraction_m;
     out.posterior_contraction_m = kin.posterior_contraction_m;
-    return dead_time_[j]->push(u);
   }
 
   // lambda = dT/d(dP) / M_jj at the measured pose (SPEC section 9).
@@ -188,18 +206,20 @@ class ClosedLoop {
     return pairInputGain_Nm_per_Pa(actuator(j), m[j].velocity_rad_s) / inertia;
   }
 
-  // zeta of the nominal model with dP = 0: the joint's acceleration under
-  // gravity, the pairs at their rest pressures and damping, without the
-  // external load (the load is the disturbance the controller rejects); the
-  // coupling to the other joint's motion is part of what zeta leaves out.
+  // zeta'_j of the nominal model with dP = 0: row j of M q'' = tau - bias with
+  // the pairs at their rest pressures, gravity, velocity terms and damping,
+  // without the external load (the load is the disturbance the controller
+  // rejects) and without the other joint's acceleration (JointCoupling):
+  //   zeta'_j = (tau_rest_j - bias_j(q, q')) / M_jj
   double nominalDriftAcceleration(Joint j, const PerJoint<AngleEstimate>& m) const {
     const JointVector q{m.hip.angle_rad, m.knee.angle_rad};
     const JointVector qd{m.hip.velocity_rad_s, m.knee.velocity_rad_s};
     const Vec4 rest = restPressures();
-    const double tau_hip = pairTorque(actuator(Joint::Hip), q.hip, qd.hip, rest[0], rest[1]).torque_Nm;
-    const double tau_knee = pairTorque(actuator(Joint::Knee), q.knee, qd.knee, rest[2], rest[3]).torque_Nm;
-    const JointVector acc = forwardDynamics(leg_, q, qd, {tau_hip, tau_knee}, 0.0);
-    return j == Joint::Hip ? acc.hip : acc.knee;
+    const double tau_rest = j == Joint::Hip ? pairTorque(actuator(Joint::Hip), q.hip, qd.hip, rest[0], rest[1]).torque_Nm
+                                            : pairTorque(actuator(Joint::Knee), q.knee, qd.knee, rest[2], rest[3]).torque_Nm;
+    const JointVector bias = inverseDynamics(leg_, q, qd, {0.0, 0.0}, 0.0);
+    const MassMatrix M = massMatrix(leg_, q.knee);
+    return j == Joint::Hip ? (tau_rest - bias.hip) / M.m11 : (tau_rest - bias.knee) / M.m22;
   }
 
   void applyValveSetpoints(const PerJoint<double>& applied) {

@@ -57,6 +57,40 @@ TEST(ZetaHat, TimeDelayModelAndNone) {
   EXPECT_EQ(ZetaHat(ZetaEstimator::None).estimate_rad_s2(in, 0.01), 0.0);
 }
 
+// With a dead time of d samples, a(k-1) reflects u(k-1-d): the estimate must
+// subtract that command, not the last one.
+TEST(ZetaHat, TimeDelaySubtractsTheCommandActingThroughTheDeadTime) {
+  ControlInput in = typicalInput();
+  in.previous_acceleration_rad_s2 = 3.0;
+  in.valve_dead_time_samples = 2;
+  ZetaHat tde(ZetaEstimator::TimeDelay);
+  const double lambda_hat = 0.01;
+  const double commands[] = {200.0, -50.0, 80.0, 10.0};
+  double acting_before[] = {0.0, 0.0, 0.0, 200.0};  // u(k-1-d) before u(k) is applied
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_DOUBLE_EQ(tde.estimate_rad_s2(in, lambda_hat), 3.0 - lambda_hat * acting_before[k]) << "k = " << k;
+    tde.applied(commands[k]);
+  }
+  in.valve_dead_time_samples = 1;
+  EXPECT_THROW(tde.estimate_rad_s2(in, lambda_hat), std::invalid_argument);
+}
+
+// zeta'_j by time delay, the coupling -kappa q_k'' predicted by the other
+// joint's reference acceleration; `model` takes the same prediction.
+TEST(ZetaHat, CouplingIsPredictedByTheOtherJointsReference) {
+  ControlInput in = typicalInput();
+  in.previous_acceleration_rad_s2 = 3.0;
+  in.zeta_model_rad_s2 = -7.0;
+  in.coupling.inertia_ratio = 0.4;
+  in.coupling.other_previous_acceleration_rad_s2 = 5.0;
+  in.coupling.other_reference_acceleration_rad_s2 = -2.0;
+  ZetaHat tde(ZetaEstimator::TimeDelay);
+  tde.estimate_rad_s2(in, 0.01);
+  tde.applied(100.0);
+  EXPECT_DOUBLE_EQ(tde.estimate_rad_s2(in, 0.01), 3.0 - 0.01 * 100.0 + 0.4 * (5.0 - -2.0));
+  EXPECT_DOUBLE_EQ(ZetaHat(ZetaEstimator::Model).estimate_rad_s2(in, 0.01), -7.0 - 0.4 * -2.0);
+}
+
 TEST(Controllers, FactoryBuildsTheRequestedKind) {
   const ControllerGains g;
   EXPECT_NE(dynamic_cast<BsmcController*>(makeJointController(ControllerKind::Bsmc, ZetaEstimator::TimeDelay, g).get()), nullptr);
