@@ -34,9 +34,11 @@ const char* name(ZetaEstimator estimator) {
 //    Worn: c = 0.09, scale 1 (0.2 Hz, 60 kg: 0.15 / 0.84 deg; at 90 kg the
 //    loop limit-cycles from c = 0.12).
 //  - SMC: k_s in {5, 10, 20, 30, 40, 45, 50, 60, 100, 150, 200, 250, 300} 1/s
-//    x input_gain_scale in {0.5, 0.7, 0.85, 1, 1.2, 1.5}. Bench: k_s = 200,
-//    scale 1 (0.2 Hz: 0.56 / 2.77 deg; limit cycle from 300). Worn: k_s = 45,
-//    scale 1 (0.2 Hz, 60 kg: 0.84 / 3.13 deg; at 90 kg from 50).
+//    x input_gain_scale in {0.5, 0.7, 0.85, 1, 1.2, 1.5}, then k_s in
+//    {220, 230} on the bench. Bench: k_s = 220, scale 1 (0.2 Hz: 0.50 / 2.43
+//    deg, 3 cycles; limit cycle from 300; 200 left the 0.5 Hz hip 3 % behind
+//    the previous defaults). Worn: k_s = 45, scale 1 (0.2 Hz, 60 kg: 0.84 /
+//    3.13 deg; at 90 kg limit cycle from 50).
 // SMC keeps Table 1's alpha = 0.1 /s, so its angle error converges at 0.1 /s
 // whatever k_s: it stays well behind BSMC, as SPEC section 9 warns.
 ControllerGains defaultGains(ControllerKind kind, Setup setup) {
@@ -49,7 +51,7 @@ ControllerGains defaultGains(ControllerKind kind, Setup setup) {
       g.input_gain_scale = worn ? 1.0 : 0.7;
       break;
     case ControllerKind::Smc:  // Table 1, SMC: rho 0.025, alpha 0.1
-      g.k_s = worn ? 45.0 : 200.0;
+      g.k_s = worn ? 45.0 : 220.0;
       g.input_gain_scale = 1.0;
       break;
     case ControllerKind::Pid:
