@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   addMergeCommand(root, action);
   addFitCommand(root, action);
   addRenderCommand(root, action);
+  addTuneCommand(root, action);
 
   try {
     root.parse(argc, argv);

@@ -11,7 +11,8 @@ file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/control/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/metrics/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tuning/*.cpp)
 add_library(rehabsim_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(rehabsim_engine PUBLIC ${REHABSIM_ROOT})
 target_include_directories(rehabsim_engine SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

@@ -1,0 +1,183 @@
+#include "engine/tuning/gain_tuner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <utility>
+
+#include "engine/sim/simulation.h"
+
+namespace rehab {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+const double kScales[] = {0.5, 0.7, 1.0, 1.4, 2.0};
+
+ControllerGains withChoice(ControllerGains g, ControllerKind kind, double primary, double scale) {
+  if (kind == ControllerKind::Bsmc) {
+    g.c1 = primary;
+    g.c2 = primary;
+  } else {
+    g.k_s = primary;
+  }
+  g.input_gain_scale = scale;
+  return g;
+}
+
+// Closed-loop runs of the scenario, memoised by (p, s).
+class Evaluator {
+ public:
+  Evaluator(const Scenario& scenario, const Reference& reference, const TuneSettings& settings, TuneResult& out)
+      : scenario_(scenario), reference_(reference), settings_(settings), out_(out) {
+    scenario_.gait.cycles = settings.cycles;
+    scenario_.simulation.duration_s = 0.0;  // the cycles decide
+    scenario_.simulation.metrics_start_s = 0.0;
+    scenario_.simulation.metrics_end_s = 0.0;
+  }
+
+  struct Run {
+    double objective = kInfinity;
+    PerJoint<double> rmse_deg{kInfinity, kInfinity};
+    PerJoint<double> chattering{kInfinity, kInfinity};
+  };
+
+  const Run& run(double primary, double scale) {
+    const auto key = std::make_pair(primary, scale);
+    const auto found = runs_.find(key);
+    if (found != runs_.end()) return found->second;
+    Scenario s = scenario_;
+    for (Joint j : kJoints) s.controller.gains[j] = withChoice(s.controller.gains[j], s.controller.kind, primary, scale);
+    Run r;
+    try {
+      const SimulationResult sim = simulate(s, reference_);
+      double sum = 0.0;
+      for (Joint j : kJoints) {
+        r.rmse_deg[j] = sim.metrics.joint[j].rmse_deg;
+        r.chattering[j] = sim.metrics.joint[j].chattering_kPa_per_s;
+        sum += r.rmse_deg[j] + settings_.chattering_weight_deg_per_kPa_s * r.chattering[j];
+      }
+      r.objective = std::isfinite(sum) ? sum / 2.0 : kInfinity;
+    } catch (const SimulationDiverged&) {
+      r.objective = kInfinity;
+    }
+    out_.evaluations.push_back({primary, scale, r.objective});
+    return runs_.emplace(key, r).first->second;
+  }
+
+  double robust(double primary, double scale) {
+    const double nominal = run(primary, scale).objective;
+    return std::max(nominal, run(primary * settings_.margin_factor, scale).objective);
+  }
+
+ private:
+  Scenario scenario_;
+  const Reference& reference_;
+  TuneSettings settings_;
+  TuneResult& out_;
+  std::map<std::pair<double, double>, Run> runs_;
+};
+
+// Golden-section search of f on [lo, hi] (log coordinates), a fixed number of
+// steps; returns the best point evaluated (ties: the first).
+template <typename F>
+std::pair<double, double> goldenSection(F f, double lo, double hi, int iterations, double best_x, double best_f) {
+  const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+  double a = lo, b = hi;
+  double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
+  double f1 = f(x1), f2 = f(x2);
+  auto keep = [&](double x, double fx) {
+    if (fx < best_f) {
+      best_f = fx;
+      best_x = x;
+    }
+  };
+  keep(x1, f1);
+  keep(x2, f2);
+  for (int i = 0; i < iterations; ++i) {
+    if (f1 <= f2) {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - ratio * (b - a);
+      f1 = f(x1);
+      keep(x1, f1);
+    } else {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + ratio * (b - a);
+      f2 = f(x2);
+      keep(x2, f2);
+    }
+  }
+  return {best_x, best_f};
+}
+
+}  // namespace
+
+PrimaryGain primaryGain(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::Bsmc: return {"c1 = c2", 0.02, 0.5};
+    case ControllerKind::Smc: return {"k_s", 5.0, 400.0};
+    case ControllerKind::Pid: break;
+  }
+  throw std::invalid_argument("tune: only the sliding-mode controllers (bsmc, smc) are tuned");
+}
+
+TuneResult tuneGains(const Scenario& scenario, const Reference& reference, const TuneSettings& settings) {
+  const ControllerKind kind = scenario.controller.kind;
+  const PrimaryGain range = primaryGain(kind);
+  if (settings.grid_points < 3 || settings.golden_iterations < 0 || !(settings.cycles > 0.0) ||
+      !(settings.margin_factor >= 1.0) || !(settings.chattering_weight_deg_per_kPa_s >= 0.0)) {
+    throw std::invalid_argument("tune: invalid settings");
+  }
+  TuneResult result;
+  result.kind = kind;
+  Evaluator evaluator(scenario, reference, settings, result);
+
+  // 1. Grid, log-spaced in p.
+  const double log_lo = std::log(range.min), log_hi = std::log(range.max);
+  const int n = settings.grid_points;
+  auto gridP = [&](int i) { return std::exp(log_lo + (log_hi - log_lo) * i / (n - 1)); };
+  const int n_scales = static_cast<int>(std::size(kScales));
+  int best_i = 0, best_s = 0;
+  double best = kInfinity;
+  for (int i = 0; i < n; ++i) {
+    for (int si = 0; si < n_scales; ++si) {
+      const double J = evaluator.robust(gridP(i), kScales[si]);
+      if (J < best) {
+        best = J;
+        best_i = i;
+        best_s = si;
+      }
+    }
+  }
+  if (!std::isfinite(best)) throw std::runtime_error("tune: every grid point diverged or limit-cycled");
+
+  // 2. Golden section on log p at the best scale, between the grid neighbours.
+  double scale = kScales[best_s];
+  const double p_lo = std::log(gridP(std::max(0, best_i - 1))), p_hi = std::log(gridP(std::min(n - 1, best_i + 1)));
+  auto [log_p, J_p] = goldenSection([&](double x) { return evaluator.robust(std::exp(x), scale); }, p_lo, p_hi,
+                                    settings.golden_iterations, std::log(gridP(best_i)), best);
+  const double primary = std::exp(log_p);
+  // 3. Golden section on log s at that p.
+  const double s_lo = std::log(kScales[std::max(0, best_s - 1)]);
+  const double s_hi = std::log(kScales[std::min(n_scales - 1, best_s + 1)]);
+  auto [log_s, J_s] = goldenSection([&](double x) { return evaluator.robust(primary, std::exp(x)); }, s_lo, s_hi,
+                                    settings.golden_iterations, std::log(scale), J_p);
+  scale = std::exp(log_s);
+
+  result.primary = primary;
+  result.input_gain_scale = scale;
+  result.objective = J_s;
+  result.gains = withChoice(scenario.controller.gains.hip, kind, primary, scale);
+  const Evaluator::Run& chosen = evaluator.run(primary, scale);
+  result.rmse_deg = chosen.rmse_deg;
+  result.chattering_kPa_per_s = chosen.chattering;
+  return result;
+}
+
+}  // namespace rehab

@@ -1,0 +1,63 @@
+#pragma once
+#include <vector>
+
+#include "engine/model/controller_config.h"
+#include "engine/model/scenario.h"
+#include "engine/reference/reference.h"
+
+namespace rehab {
+
+// One gain-selection procedure for every sliding-mode controller kind (fair
+// comparisons), run on the scenario's own plant (subject, set-up, load, gait,
+// valves): the gains Table 1 does not give, equal for both joints,
+//   primary p = c1 = c2 (BSMC) or k_s [1/s] (SMC),   s = input_gain_scale,
+// chosen by minimising the stated objective
+//   J(p, s) = mean over the joints of RMSE [deg] + w * chattering [kPa/s]
+//   J_robust(p, s) = max(J(p, s), J(m p, s))       (m = margin_factor)
+// so that a point whose slightly more aggressive neighbour limit-cycles is not
+// chosen. Each J is a closed-loop run of `cycles` gait cycles; a diverging run
+// counts as +infinity. Steps, all bounded and deterministic:
+//   1. grid: p on `grid_points` log-spaced values over [p_min, p_max] x s in
+//      {0.5, 0.7, 1, 1.4, 2};
+//   2. golden-section search on log p between the grid neighbours of the best
+//      point, at its s (`golden_iterations` steps);
+//   3. the same on log s between its grid neighbours, at that p.
+// Other gains (rho, alpha, beta, gamma, phi) stay as the scenario gives them.
+struct TuneSettings {
+  double chattering_weight_deg_per_kPa_s = 0.002;  // w: 100 kPa/s costs 0.2 deg
+  double margin_factor = 1.25;                    // m
+  double cycles = 1.0;
+  int grid_points = 9;
+  int golden_iterations = 6;
+};
+
+struct TuneEvaluation {
+  double primary = 0.0;
+  double input_gain_scale = 0.0;
+  double objective = 0.0;  // J(p, s), +inf when the run diverged
+};
+
+struct TuneResult {
+  ControllerKind kind = ControllerKind::Bsmc;
+  ControllerGains gains;          // the scenario's gains with p and s chosen
+  double primary = 0.0;
+  double input_gain_scale = 0.0;
+  double objective = 0.0;         // J_robust at the choice
+  PerJoint<double> rmse_deg{0.0, 0.0};
+  PerJoint<double> chattering_kPa_per_s{0.0, 0.0};
+  std::vector<TuneEvaluation> evaluations;  // every run, in order
+};
+
+// The primary gain's name and search bounds for a kind ("c1 = c2" 0.02..0.5,
+// "k_s" 5..400 1/s). Throws std::invalid_argument for PID (its three gains are
+// not a sliding-mode controller's).
+struct PrimaryGain {
+  const char* name;
+  double min;
+  double max;
+};
+PrimaryGain primaryGain(ControllerKind kind);
+
+TuneResult tuneGains(const Scenario& scenario, const Reference& reference, const TuneSettings& settings = {});
+
+}  // namespace rehab
