@@ -10,9 +10,11 @@ set(REHABSIM_TESTS_LINK_dsl rehabsim_dsl)
 set(REHABSIM_TESTS_LINK_io rehabsim_io)
 # The render tests measure text with cairo as the figures do.
 set(REHABSIM_TESTS_LINK_render rehabsim_render rehabsim_io nlohmann_json::nlohmann_json PkgConfig::CAIRO)
-set(REHABSIM_TESTS_LINK_engine rehabsim_engine)
+# The worn-tracking test runs the fitted gait reference, whose recording io/ loads.
+set(REHABSIM_TESTS_LINK_engine rehabsim_engine rehabsim_io)
 set(REHABSIM_TESTS_LINK_control rehabsim_engine)
 set(REHABSIM_TESTS_LINK_metrics rehabsim_engine)
+set(REHABSIM_TESTS_LINK_tuning rehabsim_engine)
 # The reference fit is tested on the paper's gait recording, which io/ loads
 # (tests/reference/paper_conditions.h); io does not depend on the engine.
 set(REHABSIM_TESTS_LINK_reference rehabsim_engine rehabsim_io)
