@@ -1,6 +1,8 @@
 #include "dsl/keys.h"
 
 #include <cmath>
+#include <filesystem>
+#include <optional>
 
 #include "engine/model/pam_coefficients.h"
 #include "engine/model/units.h"
@@ -53,6 +55,24 @@ namespace {
 QuantitySpec q(Dimension d, const char* what, const char* unit, double unit_si, double min, double max,
                bool min_exclusive = false) {
   return {d, what, unit, unit_si, min * unit_si, max * unit_si, min_exclusive};
+}
+
+// A path value relative to the folder of the file it is written in (the
+// current folder for --set): the text as written and its absolute form, or
+// nothing after a located error (not text, or empty: "'KEY' needs a WHAT").
+struct PathValue {
+  std::string written;
+  std::filesystem::path resolved;
+};
+std::optional<PathValue> pathBesideFile(KeyContext& c, const char* what) {
+  auto v = c.read.text(c.value());
+  if (!v) return std::nullopt;
+  if (v->empty()) {
+    c.read.error(c.value().location, "'" + c.read.key() + "' needs a " + what);
+    return std::nullopt;
+  }
+  std::error_code ec;
+  return PathValue{*v, std::filesystem::absolute(c.assignment.directory / *v, ec).lexically_normal()};
 }
 
 // Dimensions beyond the base ones.
@@ -253,20 +273,16 @@ void gaitKeys(Builder& b) {
     }
   });
   b.addInSlot("gait.file", "gait.profile", [](KeyContext& c) {
-    auto v = c.read.text(c.value());
-    if (!v) return;
-    if (v->empty()) {
-      c.read.error(c.value().location, "'" + c.read.key() + "' needs a file name");
-      return;
-    }
+    const auto path = pathBesideFile(c, "file name");
+    if (!path) return;
     std::error_code ec;
-    const std::filesystem::path resolved = std::filesystem::absolute(c.assignment.directory / *v, ec).lexically_normal();
-    if (!std::filesystem::is_regular_file(resolved, ec)) {
-      c.read.error(c.value().location, "gait file \"" + *v + "\" not found (paths are relative to the scenario's folder)");
+    if (!std::filesystem::is_regular_file(path->resolved, ec)) {
+      c.read.error(c.value().location,
+                   "gait file \"" + path->written + "\" not found (paths are relative to the scenario's folder)");
       return;
     }
-    c.state.scenario.gait.profile = *v;
-    c.state.scenario.gait.profile_file = resolved.string();
+    c.state.scenario.gait.profile = path->written;
+    c.state.scenario.gait.profile_file = path->resolved.string();
   });
   b.add("gait.hip_column", [](KeyContext& c) {
     if (auto v = c.read.text(c.value())) {
@@ -547,15 +563,7 @@ void outputKeys(Builder& b) {
   // Relative to the folder of the file it is written in (the current folder
   // for --set), as gait.file; `rehabsim run` writes there unless -o is given.
   b.add("output.directory", [](KeyContext& c) {
-    auto v = c.read.text(c.value());
-    if (!v) return;
-    if (v->empty()) {
-      c.read.error(c.value().location, "'" + c.read.key() + "' needs a folder name");
-      return;
-    }
-    std::error_code ec;
-    c.state.scenario.output.directory =
-        std::filesystem::absolute(c.assignment.directory / *v, ec).lexically_normal().string();
+    if (const auto path = pathBesideFile(c, "folder name")) c.state.scenario.output.directory = path->resolved.string();
   });
   struct Flag {
     const char* name;

@@ -16,18 +16,9 @@ namespace rehab::app {
 namespace {
 
 using dsl::testing::readText;
+using dsl::testing::invalidDir;
+using dsl::testing::invalidNames;
 using dsl::testing::sourceDir;
-
-std::filesystem::path invalidDir() { return sourceDir() / "tests/dsl/invalid"; }
-
-std::vector<std::string> invalidNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(invalidDir())) {
-    if (entry.path().extension() == ".rehab") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 TEST(CheckCommand, PrintsTheExpectedDiagnosticsOfEveryInvalidFileAndFails) {
   dsl::testing::WorkingDirectory here(invalidDir());

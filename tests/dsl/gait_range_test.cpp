@@ -9,41 +9,33 @@ namespace rehab::dsl {
 namespace {
 
 using testing::loadText;
+using testing::onlyScenario;
 
 const std::string kCrouch = (testing::sourceDir() / "tests/io/data/gait_crouch_old_header.mot").string();
 
-Scenario only(const std::string& text) {
-  const LoadResult r = loadText(text);
-  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
-  if (r.runs.size() != 1) {
-    ADD_FAILURE() << "expected one run, got " << r.runs.size();
-    return {};
-  }
-  return r.runs[0].scenario;
-}
 
 TEST(GaitRange, AFileWithoutARangeIsTrackedAsRecorded) {
-  const Scenario s = only("gait { file = \"" + kCrouch + "\" }");
+  const Scenario s = onlyScenario("gait { file = \"" + kCrouch + "\" }");
   EXPECT_EQ(s.gait.range_source.hip, GaitRangeSource::Default);
   EXPECT_TRUE(s.gait.tracksRecordedRange(Joint::Hip));
   EXPECT_TRUE(s.gait.tracksRecordedRange(Joint::Knee));
 }
 
 TEST(GaitRange, ABuiltinProfileWithoutARangeKeepsThePapersRange) {
-  const Scenario s = only("gait { profile = \"opensim_subject01\" }");
+  const Scenario s = onlyScenario("gait { profile = \"opensim_subject01\" }");
   EXPECT_FALSE(s.gait.tracksRecordedRange(Joint::Hip));
   EXPECT_DOUBLE_EQ(s.gait.range.hip.min_rad, units::deg(-13.5));
 }
 
 TEST(GaitRange, AGivenRangeRescalesAndRecordedCanBeWritten) {
-  const Scenario s = only("gait { file = \"" + kCrouch + "\"  hip.range = 10 deg .. 40 deg  knee.range = recorded }");
+  const Scenario s = onlyScenario("gait { file = \"" + kCrouch + "\"  hip.range = 10 deg .. 40 deg  knee.range = recorded }");
   EXPECT_EQ(s.gait.range_source.hip, GaitRangeSource::Given);
   EXPECT_FALSE(s.gait.tracksRecordedRange(Joint::Hip));
   EXPECT_DOUBLE_EQ(s.gait.range.hip.max_rad, units::deg(40.0));
   EXPECT_EQ(s.gait.range_source.knee, GaitRangeSource::Recorded);
   EXPECT_TRUE(s.gait.tracksRecordedRange(Joint::Knee));
   // Also for a built-in profile: its recording's own extremes.
-  const Scenario b = only("gait.hip.range = recorded");
+  const Scenario b = onlyScenario("gait.hip.range = recorded");
   EXPECT_TRUE(b.gait.tracksRecordedRange(Joint::Hip));
   EXPECT_FALSE(b.gait.tracksRecordedRange(Joint::Knee));
 }

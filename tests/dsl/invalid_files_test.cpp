@@ -12,18 +12,9 @@ namespace rehab::dsl {
 namespace {
 
 using testing::readText;
+using testing::invalidDir;
+using testing::invalidNames;
 using testing::sourceDir;
-
-std::filesystem::path invalidDir() { return sourceDir() / "tests/dsl/invalid"; }
-
-std::vector<std::string> invalidNames() {
-  std::vector<std::string> names;
-  for (const auto& entry : std::filesystem::directory_iterator(invalidDir())) {
-    if (entry.path().extension() == ".rehab") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
 
 TEST(InvalidFiles, AtLeastThirtyEachWithExpectedOutput) {
   const std::vector<std::string> names = invalidNames();

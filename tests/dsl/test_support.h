@@ -1,8 +1,12 @@
 #pragma once
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "dsl/load_scenario.h"
 
@@ -17,9 +21,33 @@ inline std::string readText(const std::filesystem::path& file) {
   return s.str();
 }
 
+// The invalid scenario files (tests/dsl/invalid/NAME.rehab, each with its
+// NAME.expected diagnostics), by name, sorted.
+inline std::filesystem::path invalidDir() { return sourceDir() / "tests/dsl/invalid"; }
+inline std::vector<std::string> invalidNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(invalidDir())) {
+    if (entry.path().extension() == ".rehab") names.push_back(entry.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 // Loads a scenario text that includes nothing.
 inline LoadResult loadText(const std::string& text, const LoadOptions& options = {}) {
   return loadScenarioText(text, "test.rehab", ".", options);
+}
+
+// The one scenario a text expands to; a failure of the test (and an empty
+// scenario) when it does not load or expands to several runs.
+inline Scenario onlyScenario(const std::string& text) {
+  const LoadResult r = loadText(text);
+  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
+  if (r.runs.size() != 1) {
+    ADD_FAILURE() << "expected one run, got " << r.runs.size();
+    return {};
+  }
+  return r.runs[0].scenario;
 }
 
 // Changes the working directory for one scope (diagnostics name files as given).

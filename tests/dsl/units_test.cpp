@@ -10,21 +10,13 @@ namespace rehab::dsl {
 namespace {
 
 using testing::loadText;
+using testing::onlyScenario;
 
-Scenario only(const std::string& text) {
-  const LoadResult r = loadText(text);
-  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
-  if (r.runs.size() != 1) {
-    ADD_FAILURE() << "expected one run, got " << r.runs.size();
-    return {};
-  }
-  return r.runs[0].scenario;
-}
 
 constexpr double kPi = 3.14159265358979323846;
 
 TEST(Units, EveryUnitConvertsToSi) {
-  const Scenario s = only(R"(
+  const Scenario s = onlyScenario(R"(
     subject { mass = 70000 g  height = 172 cm }
     gait { frequency = 0.5 Hz  hip.range = -0.2 rad .. 15 deg  knee.range = -40 deg .. 0 rad }
     exoskeleton { hip.pulley_radius = 3 cm  knee.pulley_radius = 25 mm  rest_length = 0.3 m
@@ -53,7 +45,7 @@ TEST(Units, EveryUnitConvertsToSi) {
 }
 
 TEST(Units, CompoundUnits) {
-  const Scenario s = only(R"(
+  const Scenario s = onlyScenario(R"(
     controller pid { kp = 500 kPa/rad  ki = 2 kPa/rad/s  kd = 1 kPa*s/rad }
     reference { max_velocity = 360 deg/s  knee.max_acceleration = 2 rad/s^2 }
     exoskeleton.passive_damping = 0.8 N*m*s/rad
@@ -70,7 +62,7 @@ TEST(Units, CompoundUnits) {
 // The published "ideal" set written out in its table units (mm, kPa) must
 // equal the built-in set converted by engine/model/pam_coefficients.
 TEST(Units, MuscleCoefficientsInPublishedUnits) {
-  const Scenario s = only(R"(
+  const Scenario s = onlyScenario(R"(
     exoskeleton.knee.posterior {
       K0 = 5.71 N/mm  K1 = 0.0307 N/mm/kPa  B0i = 1.01 N*s/mm  B1i = 0.00691 N*s/mm/kPa
       B0d = 0.60 N*s/mm  B1d = -0.000803 N*s/mm/kPa  F0 = 179.2 N  F1 = 1.39 N/kPa
@@ -88,7 +80,7 @@ TEST(Units, MuscleCoefficientsInPublishedUnits) {
   EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.knee.anterior.K0_N_per_m, 7000.0);
   EXPECT_DOUBLE_EQ(s.exoskeleton.actuators.hip.posterior.K0_N_per_m, s1.K0_N_per_m);
 
-  const Scenario t = only(R"(
+  const Scenario t = onlyScenario(R"(
     exoskeleton.hip.anterior {
       K0 = 5.71 N/mm  K1 = 0.0307 N/mm/kPa  B0i = 1.01 N*s/mm  B1i = 0.00691 N*s/mm/kPa
       B0d = 0.60 N*s/mm  B1d = -0.000803 N*s/mm/kPa  F0 = 179.2 N  F1 = 1.39 N/kPa
@@ -121,18 +113,18 @@ TEST(Units, WrongDimensionIsAnError) {
 TEST(Units, RatedLoadFollowsTheSubject) {
   // SPEC section 6: 0.5 * 0.161 * m * 10 m/s^2 = 64.4 N at 80 kg, whatever
   // order subject and load are written in.
-  const Scenario s = only("load { ramp = 0 N -> rated over 10 s }\nsubject.mass = 80 kg");
+  const Scenario s = onlyScenario("load { ramp = 0 N -> rated over 10 s }\nsubject.mass = 80 kg");
   EXPECT_EQ(s.load.kind, LoadKind::Ramp);
   EXPECT_NEAR(s.load.ramp_to_N, 64.4, 1e-9);
   EXPECT_DOUBLE_EQ(s.load.ramp_from_N, 0.0);
   EXPECT_DOUBLE_EQ(s.load.ramp_duration_s, 10.0);
-  const Scenario c = only("subject.mass = 60 kg\nload = rated");
+  const Scenario c = onlyScenario("subject.mass = 60 kg\nload = rated");
   EXPECT_EQ(c.load.kind, LoadKind::Constant);
   EXPECT_NEAR(c.load.constant_N, 48.3, 1e-9);
 }
 
 TEST(Units, LoadForms) {
-  const Scenario steps = only("subject.mass = 60 kg\nload { steps = [10 N at 0 s, 20 N at 30 s, rated at 60 s]  at = 30 cm }");
+  const Scenario steps = onlyScenario("subject.mass = 60 kg\nload { steps = [10 N at 0 s, 20 N at 30 s, rated at 60 s]  at = 30 cm }");
   ASSERT_EQ(steps.load.kind, LoadKind::Steps);
   ASSERT_EQ(steps.load.steps.size(), 3u);
   EXPECT_DOUBLE_EQ(steps.load.steps[1].start_time_s, 30.0);
@@ -140,17 +132,17 @@ TEST(Units, LoadForms) {
   EXPECT_NEAR(steps.load.steps[2].force_N, 48.3, 1e-9);
   EXPECT_DOUBLE_EQ(steps.load.distance_from_knee_m, 0.30);
 
-  const Scenario constant = only("load = 20 N");
+  const Scenario constant = onlyScenario("load = 20 N");
   EXPECT_EQ(constant.load.kind, LoadKind::Constant);
   EXPECT_DOUBLE_EQ(constant.load.constant_N, 20.0);
   EXPECT_LT(constant.load.distance_from_knee_m, 0.0);  // the ankle by default
 
-  const Scenario ramp = only("load = 0 N -> 75.44 N over 15 s\nload.at = shank.ankle");
+  const Scenario ramp = onlyScenario("load = 0 N -> 75.44 N over 15 s\nload.at = shank.ankle");
   EXPECT_EQ(ramp.load.kind, LoadKind::Ramp);
   EXPECT_DOUBLE_EQ(ramp.load.magnitude_N(7.5), 37.72);
   EXPECT_LT(ramp.load.distance_from_knee_m, 0.0);
 
-  EXPECT_EQ(only("load = none").load.kind, LoadKind::None);
+  EXPECT_EQ(onlyScenario("load = none").load.kind, LoadKind::None);
 }
 
 // A misspelt unit is reported as an unknown unit with the likely one, in
