@@ -7,6 +7,7 @@
 #include "dsl/checker.h"
 #include "dsl/keys.h"
 #include "dsl/sample.h"
+#include "engine/model/scenario.h"
 
 namespace rehab::dsl {
 
@@ -73,18 +74,6 @@ bool sameCoefficients(const PamCoefficients& a, const PamCoefficients& b) {
   return a.K0_N_per_m == b.K0_N_per_m && a.K1_N_per_m_Pa == b.K1_N_per_m_Pa && a.B0i_Ns_per_m == b.B0i_Ns_per_m &&
          a.B1i_Ns_per_m_Pa == b.B1i_Ns_per_m_Pa && a.B0d_Ns_per_m == b.B0d_Ns_per_m &&
          a.B1d_Ns_per_m_Pa == b.B1d_Ns_per_m_Pa && a.F0_N == b.F0_N && a.F1_N_per_Pa == b.F1_N_per_Pa;
-}
-
-// The nominal plant's design model (engine/model/scenario.h): the subject
-// and muscles of `nominal`, the common part with the overrides.
-DesignModel designModelOf(const Scenario& nominal) {
-  DesignModel d;
-  d.subject = nominal.subject;
-  for (Joint j : kJoints) {
-    d.anterior[j] = nominal.exoskeleton.actuators[j].anterior;
-    d.posterior[j] = nominal.exoskeleton.actuators[j].posterior;
-  }
-  return d;
 }
 
 // Whether the run's true plant differs from the design model.

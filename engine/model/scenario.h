@@ -66,6 +66,19 @@ struct Scenario {
   }
 };
 
+// The design model a designer who believes `nominal` to be the plant holds:
+// its subject and muscle coefficients. The scenario language sets it from the
+// nominal plant (the common part with the overrides) for every run.
+inline DesignModel designModelOf(const Scenario& nominal) {
+  DesignModel d;
+  d.subject = nominal.subject;
+  for (Joint j : kJoints) {
+    d.anterior[j] = nominal.exoskeleton.actuators[j].anterior;
+    d.posterior[j] = nominal.exoskeleton.actuators[j].posterior;
+  }
+  return d;
+}
+
 // The scenario as the designer models it: `scenario` with its subject and
 // muscle coefficients replaced by the design model's (itself when absent).
 // What the reference fit and the controllers' models are built from.

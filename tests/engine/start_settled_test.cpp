@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/model/pam_coefficients.h"
+#include "engine/model/scenario.h"
 #include "engine/model/units.h"
 #include "engine/pam/antagonistic_pair.h"
 #include "engine/plant/start_equilibrium.h"
@@ -22,18 +23,6 @@
 
 namespace rehab {
 namespace {
-
-// The design model of `nominal` (its subject and muscles), as the scenario
-// language sets it for a sampled or swept run.
-DesignModel designOf(const Scenario& nominal) {
-  DesignModel d;
-  d.subject = nominal.subject;
-  for (Joint j : kJoints) {
-    d.anterior[j] = nominal.exoskeleton.actuators[j].anterior;
-    d.posterior[j] = nominal.exoskeleton.actuators[j].posterior;
-  }
-  return d;
-}
 
 // The true plant differs from the design in one way each.
 enum class TruePlant { MuscleSetE3, ForceScale08, HeavierSubject };
@@ -50,7 +39,7 @@ std::string describe(TruePlant p) {
 Scenario withTruePlant(Scenario s, TruePlant p) {
   // On the bench the subject's mass moves nothing: the heavier subject wears the device.
   if (p == TruePlant::HeavierSubject) s.exoskeleton.setup = Setup::Worn;
-  s.design = designOf(s);  // the designer keeps the nominal plant
+  s.design = designModelOf(s);  // the designer keeps the nominal plant
   switch (p) {
     case TruePlant::MuscleSetE3:
       for (Joint j : kJoints) {
@@ -190,7 +179,7 @@ TEST(StartOnTruePlant, AWeakerMuscleSetIsHeldThroughTheCommandAboutTheDesignOffs
 // (u = 0 keeps it). The design model's start left it falling.
 TEST(StartOnTruePlant, AStartPoseTheTruePlantCannotHoldSettlesWhereTheLegRests) {
   Scenario s = zeroCommand();
-  s.design = designOf(s);
+  s.design = designModelOf(s);
   for (Joint j : kJoints) {
     s.exoskeleton.actuators[j].anterior = *pamCoefficientSet("E2");
     s.exoskeleton.actuators[j].posterior = *pamCoefficientSet("E2");
