@@ -7,8 +7,14 @@
 // damping-like and an external disturbance; made up, smooth) and a sinusoidal
 // reference y*(t) = offset + A sin(2 pi f t). The controller gets the exact
 // states: v(k) as velocity, a(k-1) = y2(k-1) as previous acceleration (0 at
-// k = 0), and zeta(k) itself as the `model` estimate. No valve lag.
+// k = 0), and zeta(k) itself as the `model` estimate. No valve lag; a dead
+// time of d samples may be set: u(k) then acts over [k+d, k+d+1) (u = 0
+// before it), the controller is told of it (valve_dead_time_samples) and is
+// given the reference d samples ahead (reference_ahead), as the valve
+// compensation `predictor` needs.
 #include <cmath>
+#include <cstddef>
+#include <deque>
 #include <vector>
 
 #include "engine/control/joint_controller.h"
@@ -51,13 +57,18 @@ struct Trace {
   std::vector<ReferencePoint> reference;  // y*(k), for k = 0..n+1 (two beyond the last sample)
 };
 
-// Runs `steps` samples from y(0) = y*(0) + e0, v(0) = y*'(0) + v_error0.
+// Runs `steps` samples from y(0) = y*(0) + e0, v(0) = y*'(0) + v_error0, the
+// command acting `dead_time_samples` samples after it is sent. The trace's
+// acceleration is the plant's, from the command acting; command_Pa is the
+// command sent.
 inline Trace runNominalLoop(JointController& controller, const NominalPlant& plant,
                             const SineReference& reference, double e0_rad, double v_error0_rad_s,
-                            int steps) {
+                            int steps, std::size_t dead_time_samples = 0) {
   const double Ts = plant.sample_time_s;
+  const int d = static_cast<int>(dead_time_samples);
   Trace trace;
-  for (int k = 0; k < steps + 2; ++k) trace.reference.push_back(reference.at(k * Ts));
+  for (int k = 0; k < steps + d + 2; ++k) trace.reference.push_back(reference.at(k * Ts));
+  std::deque<double> pipe(dead_time_samples, 0.0);  // the commands sent, not yet acting
   double y = trace.reference[0].angle_rad + e0_rad;
   double v = trace.reference[0].velocity_rad_s + v_error0_rad_s;
   double previous_acceleration = 0.0;
@@ -72,13 +83,19 @@ inline Trace runNominalLoop(JointController& controller, const NominalPlant& pla
     in.reference_now = trace.reference[k];
     in.reference_next = trace.reference[k + 1];
     in.reference_after_next = trace.reference[k + 2];
+    in.reference_ahead_samples = dead_time_samples;
+    for (int i = 0; i < 3; ++i) in.reference_ahead[i] = trace.reference[k + d + i];
     in.lambda_nominal = plant.lambda;
     const double zeta = plant.zeta(y, v, t);
     in.zeta_model_rad_s2 = zeta;
     in.command_min_Pa = plant.command_min_Pa;
     in.command_max_Pa = plant.command_max_Pa;
+    in.valve_dead_time_samples = dead_time_samples;
     const double u = controller.command_Pa(in);
-    const double acceleration = zeta + plant.lambda * u;
+    pipe.push_back(u);
+    const double acting_Pa = pipe.front();
+    pipe.pop_front();
+    const double acceleration = zeta + plant.lambda * acting_Pa;
 
     trace.time_s.push_back(t);
     trace.angle_rad.push_back(y);

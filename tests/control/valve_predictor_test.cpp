@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <stdexcept>
 
 #include "engine/control/dead_time_predictor.h"
@@ -92,41 +91,14 @@ double delayedLoopRmse_rad(const ControllerGains& g, ControllerKind kind, ValveC
   const test::NominalPlant plant;
   const test::SineReference reference{0.1, units::deg(15.0), 0.5};
   auto controller = makeJointController(kind, ZetaEstimator::Model, g, compensation);
-  const double Ts = plant.sample_time_s;
-  std::deque<double> pipe(dead_samples, 0.0);
-  double y = reference.at(0.0).angle_rad, v = reference.at(0.0).velocity_rad_s, previous_acceleration = 0.0;
+  const test::Trace trace = test::runNominalLoop(*controller, plant, reference, 0.0, 0.0, 1200, dead_samples);
   double sum = 0.0;
   int n = 0;
-  for (int k = 0; k < 1200; ++k) {
-    const double t = k * Ts;
-    ControlInput in;
-    in.time_s = t;
-    in.sample_time_s = Ts;
-    in.angle_rad = y;
-    in.velocity_rad_s = v;
-    in.previous_acceleration_rad_s2 = previous_acceleration;
-    in.reference_now = reference.at(t);
-    in.reference_next = reference.at(t + Ts);
-    in.reference_after_next = reference.at(t + 2 * Ts);
-    in.reference_ahead_samples = dead_samples;
-    for (std::size_t i = 0; i < 3; ++i) in.reference_ahead[i] = reference.at(t + (dead_samples + i) * Ts);
-    in.lambda_nominal = plant.lambda;
-    in.zeta_model_rad_s2 = plant.zeta(y, v, t);
-    in.command_min_Pa = plant.command_min_Pa;
-    in.command_max_Pa = plant.command_max_Pa;
-    in.valve_dead_time_samples = dead_samples;
-    pipe.push_back(controller->command_Pa(in));
-    const double acting = pipe.front();
-    pipe.pop_front();
-    const double acceleration = plant.zeta(y, v, t) + plant.lambda * acting;
-    if (t >= 1.0) {
-      const double e = y - in.reference_now.angle_rad;
-      sum += e * e;
-      ++n;
-    }
-    y += Ts * v;
-    v += Ts * acceleration;
-    previous_acceleration = acceleration;
+  for (std::size_t k = 0; k < trace.time_s.size(); ++k) {
+    if (trace.time_s[k] < 1.0) continue;
+    const double e = test::error_rad(trace, static_cast<int>(k));
+    sum += e * e;
+    ++n;
   }
   return std::sqrt(sum / n);
 }
