@@ -3,19 +3,13 @@
 // the default exoskeleton's gains unchanged; a gain written wins.
 #include <gtest/gtest.h>
 
-#include "dsl/load_scenario.h"
 #include "engine/model/paper_rig_gains.h"
+#include "tests/realism/one_run.h"
 
 namespace rehab {
 namespace {
 
-Scenario load(const std::string& text) {
-  const dsl::LoadResult r = dsl::loadScenarioText(text, "test.rehab", ".", {});
-  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
-  EXPECT_EQ(r.runs.size(), 1u);
-  EXPECT_TRUE(r.runs.front().valid) << r.sources.format(r.runs.front().diagnostics);
-  return r.runs.front().scenario;
-}
+using testing::loadOneRun;
 
 void expectSameTunedGains(const ControllerGains& a, const ControllerGains& b) {
   EXPECT_EQ(a.c1, b.c1);
@@ -30,7 +24,7 @@ TEST(PaperRigGains, TheRigTakesItsOwnTunedGainsPerPlaneAndKind) {
   for (const char* kind : {"bsmc", "smc"}) {
     for (const char* plane : {"vertical", "horizontal"}) {
       const Scenario s =
-          load(std::string("rig.plane = ") + plane + "\nexoskeleton = paper_rig\ncontroller = " + kind + "\n");
+          loadOneRun(std::string("rig.plane = ") + plane + "\nexoskeleton = paper_rig\ncontroller = " + kind + "\n");
       const ControllerKind k = s.controller.kind;
       const ControllerGains rig = paperRigGains(k, s.exoskeleton.plane);
       for (Joint j : kJoints) expectSameTunedGains(s.controller.gains[j], rig);
@@ -52,9 +46,9 @@ TEST(PaperRigGains, TheRigTakesItsOwnTunedGainsPerPlaneAndKind) {
 
 TEST(PaperRigGains, TheDefaultExoskeletonKeepsItsGains) {
   for (const char* kind : {"bsmc", "smc"}) {
-    const Scenario s = load(std::string("controller = ") + kind + "\n");
+    const Scenario s = loadOneRun(std::string("controller = ") + kind + "\n");
     for (Joint j : kJoints) expectSameTunedGains(s.controller.gains[j], defaultGains(s.controller.kind, Setup::Bench));
-    const Scenario back = load(std::string("exoskeleton = default\ncontroller = ") + kind + "\n");
+    const Scenario back = loadOneRun(std::string("exoskeleton = default\ncontroller = ") + kind + "\n");
     EXPECT_FALSE(s.exoskeleton.paper_rig);
     EXPECT_FALSE(back.exoskeleton.paper_rig);
     for (Joint j : kJoints) expectSameTunedGains(back.controller.gains[j], defaultGains(back.controller.kind, Setup::Bench));
@@ -62,11 +56,11 @@ TEST(PaperRigGains, TheDefaultExoskeletonKeepsItsGains) {
 }
 
 TEST(PaperRigGains, WrittenGainsWinAndAWornRigKeepsTheWornDefaults) {
-  const Scenario s = load("exoskeleton = paper_rig\ncontroller bsmc { c1 = 0.3  c2 = 0.3 }\n");
+  const Scenario s = loadOneRun("exoskeleton = paper_rig\ncontroller bsmc { c1 = 0.3  c2 = 0.3 }\n");
   EXPECT_EQ(s.controller.gains.hip.c1, 0.3);
   EXPECT_EQ(s.controller.gains.hip.input_gain_scale,
             paperRigGains(ControllerKind::Bsmc, RigPlane::Vertical).input_gain_scale);
-  const Scenario worn = load("exoskeleton = paper_rig\nexoskeleton { setup = worn }\n");
+  const Scenario worn = loadOneRun("exoskeleton = paper_rig\nexoskeleton { setup = worn }\n");
   for (Joint j : kJoints) expectSameTunedGains(worn.controller.gains[j], defaultGains(ControllerKind::Bsmc, Setup::Worn));
 }
 

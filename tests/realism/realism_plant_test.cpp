@@ -4,23 +4,17 @@
 
 #include <gtest/gtest.h>
 
-#include "dsl/load_scenario.h"
 #include "engine/model/units.h"
 #include "engine/pam/antagonistic_pair.h"
 #include "engine/plant/leg_parameters.h"
 #include "engine/reference/analytic_reference.h"
 #include "engine/sim/simulation.h"
+#include "tests/realism/one_run.h"
 
 namespace rehab {
 namespace {
 
-Scenario load(const std::string& text) {
-  const dsl::LoadResult r = dsl::loadScenarioText(text, "test.rehab", ".", {});
-  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
-  EXPECT_EQ(r.runs.size(), 1u);
-  EXPECT_TRUE(r.runs.front().valid) << r.sources.format(r.runs.front().diagnostics);
-  return r.runs.front().scenario;
-}
+using testing::loadOneRun;
 
 SimulationResult run(Scenario s, double duration_s = 3.0) {
   s.simulation.duration_s = duration_s;
@@ -38,7 +32,7 @@ double rmsDifference(const SimulationResult& a, const SimulationResult& b, Joint
 
 TEST(RealismPlant, IdealIsTheDefaultPlantBitForBit) {
   const SimulationResult a = run(Scenario{});
-  const SimulationResult b = run(load("plant.realism = ideal\n"));
+  const SimulationResult b = run(loadOneRun("plant.realism = ideal\n"));
   ASSERT_EQ(a.record.samples.size(), b.record.samples.size());
   for (std::size_t k = 0; k < a.record.samples.size(); ++k) {
     for (Joint j : kJoints) {
@@ -49,7 +43,7 @@ TEST(RealismPlant, IdealIsTheDefaultPlantBitForBit) {
 }
 
 TEST(RealismPlant, LabPresetSetsEveryEffect) {
-  const Scenario s = load("plant.realism = lab\n");
+  const Scenario s = loadOneRun("plant.realism = lab\n");
   for (Joint j : kJoints) {
     EXPECT_GT(s.realism.friction[j].coulomb_Nm, 0.0);
     EXPECT_GT(s.realism.braid[j].force_N, 0.0);
@@ -69,7 +63,7 @@ TEST(RealismPlant, LabPresetSetsEveryEffect) {
 }
 
 TEST(RealismPlant, SingleKeysOverrideThePreset) {
-  const Scenario s = load("plant.realism = lab\nplant.knee.friction.coulomb = 0.4 N*m\nplant.valve.dead_time = 30 ms\n");
+  const Scenario s = loadOneRun("plant.realism = lab\nplant.knee.friction.coulomb = 0.4 N*m\nplant.valve.dead_time = 30 ms\n");
   EXPECT_DOUBLE_EQ(s.realism.friction.knee.coulomb_Nm, 0.4);
   EXPECT_DOUBLE_EQ(s.realism.friction.hip.coulomb_Nm, 0.2);
   EXPECT_DOUBLE_EQ(s.realism.valve.hip.dead_time_s, 0.03);
@@ -91,14 +85,14 @@ TEST(RealismPlant, EachEffectChangesTheTrueMotion) {
   // each effect moves the leg by more than 2 x 10^-3 deg (viscous friction
   // least), against 0 for an effect that is not applied.
   for (const char* effect : effects) {
-    const SimulationResult r = run(load(std::string(effect) + "\n"));
+    const SimulationResult r = run(loadOneRun(std::string(effect) + "\n"));
     EXPECT_GT(std::max(rmsDifference(r, ideal, Joint::Hip), rmsDifference(r, ideal, Joint::Knee)), units::deg(0.001))
         << effect;
   }
 }
 
 TEST(RealismPlant, RecordedDeviceTorqueIsTheTruePlants) {
-  const Scenario s = load("plant.hip.muscle_force_scale = 0.5\nplant.knee.braid_friction.force = 20 N\n");
+  const Scenario s = loadOneRun("plant.hip.muscle_force_scale = 0.5\nplant.knee.braid_friction.force = 20 N\n");
   const SimulationResult r = run(s, 1.0);
   int moving = 0;
   for (const RunSample& sample : r.record.samples) {
@@ -122,12 +116,12 @@ TEST(RealismPlant, RecordedDeviceTorqueIsTheTruePlants) {
 
 TEST(RealismPlant, LabTracksWorseThanIdeal) {
   const SimulationResult ideal = run(Scenario{}, 5.0);
-  const SimulationResult lab = run(load("plant.realism = lab\n"), 5.0);
+  const SimulationResult lab = run(loadOneRun("plant.realism = lab\n"), 5.0);
   for (Joint j : kJoints) EXPECT_GT(lab.metrics.joint[j].rmse_deg, ideal.metrics.joint[j].rmse_deg) << name(j);
 }
 
 TEST(PaperRig, OnePairPerJointItvRangeAndLabRealism) {
-  const Scenario s = load("exoskeleton = paper_rig\n");
+  const Scenario s = loadOneRun("exoskeleton = paper_rig\n");
   for (Joint j : kJoints) {
     EXPECT_EQ(s.exoskeleton.actuators[j].muscles_per_side, 1);
     EXPECT_NEAR(s.exoskeleton.actuators[j].valve.min_pressure_Pa, 5e3, 1e-9);
@@ -135,18 +129,18 @@ TEST(PaperRig, OnePairPerJointItvRangeAndLabRealism) {
   }
   EXPECT_EQ(s.realism.preset, "lab");
   EXPECT_EQ(s.exoskeleton.plane, RigPlane::Vertical);
-  const Scenario ideal_rig = load("exoskeleton = paper_rig\nplant.realism = ideal\n");
+  const Scenario ideal_rig = loadOneRun("exoskeleton = paper_rig\nplant.realism = ideal\n");
   EXPECT_EQ(ideal_rig.realism.preset, "ideal");
   EXPECT_EQ(ideal_rig.sensor.quantisation_rad, 0.0);
 }
 
 TEST(PaperRig, HorizontalPlaneHasNoGravityTorque) {
-  const Scenario v = load("rig.plane = vertical\nexoskeleton = paper_rig\n");
-  const Scenario h = load("rig.plane = horizontal\nexoskeleton = paper_rig\n");
+  const Scenario v = loadOneRun("rig.plane = vertical\nexoskeleton = paper_rig\n");
+  const Scenario h = loadOneRun("rig.plane = horizontal\nexoskeleton = paper_rig\n");
   EXPECT_EQ(h.exoskeleton.plane, RigPlane::Horizontal);
   EXPECT_GT(legParameters(v).gravity_m_s2, 9.0);
   EXPECT_EQ(legParameters(h).gravity_m_s2, 0.0);
-  const Scenario after = load("exoskeleton = paper_rig\nrig.plane = horizontal\n");
+  const Scenario after = loadOneRun("exoskeleton = paper_rig\nrig.plane = horizontal\n");
   EXPECT_EQ(after.exoskeleton.plane, RigPlane::Horizontal);
 }
 
