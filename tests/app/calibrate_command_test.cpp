@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "tests/app/command_runner.h"
+#include "tests/support/scratch_folder.h"
 
 namespace rehab::app {
 namespace {
@@ -28,30 +29,39 @@ std::string readText(const fs::path& p) {
   return s.str();
 }
 
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("rehabsim_calibrate_" + name);
-  fs::remove_all(dir);
-  return dir;
+// The measured run both identification tests calibrate from: 6 s of the
+// default scenario with 0.3 N m of Coulomb friction at the knee and 0.05 deg
+// of sensor noise, written to `folder` (timeseries.csv, no report or plots).
+CommandRun recordKneeFrictionRun(const fs::path& folder) {
+  return runCommand(addRunCommand, "run",
+                    {"--duration", "6", "--set", "plant.knee.friction.coulomb=0.3 N*m", "--set",
+                     "sensor.noise=0.05 deg", "--set", "output.report=no", "--set", "output.plots=no", "-o",
+                     folder.string()});
 }
 
-TEST(CalibrateCommand, IdentifiesTheKneeFrictionOfARecordedRun) {
-  const fs::path measured = scratch("measured");
-  const CommandRun recorded =
-      runCommand(addRunCommand, "run",
-                 {"--duration", "6", "--set", "plant.knee.friction.coulomb=0.3 N*m", "--set", "sensor.noise=0.05 deg",
-                  "--set", "output.report=no", "--set", "output.plots=no", "-o", measured.string()});
-  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
-  const fs::path out = scratch("out");
-  const CommandRun r = runCommand(addCalibrateCommand, "calibrate",
-                                  {(measured / "timeseries.csv").string(), "--fit", "plant.knee.friction.coulomb", "-o",
-                                   out.string()});
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("residual angle RMS"), std::string::npos) << r.out;
+// The knee friction identified from that run, as the fragment
+// calibration.rehab in `out` states it, is within 10 % of the true 0.3 N m.
+void expectKneeFrictionFound(const fs::path& out) {
   const std::string fragment = readText(out / "calibration.rehab");
   const std::string key = "plant.knee.friction.coulomb = ";
   const auto at = fragment.find(key);
   ASSERT_NE(at, std::string::npos) << fragment;
   EXPECT_NEAR(std::stod(fragment.substr(at + key.size())), 0.3, 0.03) << fragment;
+}
+
+TEST(CalibrateCommand, IdentifiesTheKneeFrictionOfARecordedRun) {
+  const rehab::testing::ScratchFolder scratch;
+  const fs::path measured = scratch.path() / "measured";
+  const CommandRun recorded = recordKneeFrictionRun(measured);
+  ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
+  const fs::path out = scratch.path() / "out";
+  const CommandRun r = runCommand(addCalibrateCommand, "calibrate",
+                                  {(measured / "timeseries.csv").string(), "--fit", "plant.knee.friction.coulomb", "-o",
+                                   out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("residual angle RMS"), std::string::npos) << r.out;
+  expectKneeFrictionFound(out);
+  if (HasFatalFailure()) return;
   EXPECT_TRUE(fs::exists(out / "calibration_report.html"));
   EXPECT_TRUE(fs::exists(out / "calibration_angles.csv"));
   // The fragment is a valid scenario file.
@@ -60,8 +70,8 @@ TEST(CalibrateCommand, IdentifiesTheKneeFrictionOfARecordedRun) {
 }
 
 TEST(CalibrateCommand, LocatedErrorsAndNoHalfWrittenOutput) {
-  const fs::path dir = scratch("bad");
-  fs::create_directories(dir);
+  const rehab::testing::ScratchFolder scratch;
+  const fs::path& dir = scratch.path();
   const fs::path csv = dir / "m.csv";
   {
     std::ofstream f(csv);
@@ -82,11 +92,9 @@ TEST(CalibrateCommand, LocatedErrorsAndNoHalfWrittenOutput) {
 // own name and sign, no pressures; mapped with the scenario's measured.* keys
 // as a gait file's columns are (a leading '-' negates).
 TEST(CalibrateCommand, ColumnsAreMappedByScenarioKeysAsForGaitFiles) {
-  const fs::path measured = scratch("mapped_run");
-  const CommandRun recorded =
-      runCommand(addRunCommand, "run",
-                 {"--duration", "6", "--set", "plant.knee.friction.coulomb=0.3 N*m", "--set", "sensor.noise=0.05 deg",
-                  "--set", "output.report=no", "--set", "output.plots=no", "-o", measured.string()});
+  const rehab::testing::ScratchFolder scratch;
+  const fs::path measured = scratch.path() / "measured";
+  const CommandRun recorded = recordKneeFrictionRun(measured);
   ASSERT_EQ(recorded.exit_code, 0) << recorded.err;
   // Rewrite timeseries.csv: time, hip angle, knee extension (= -flexion), commands.
   std::ifstream in(measured / "timeseries.csv");
@@ -106,7 +114,7 @@ TEST(CalibrateCommand, ColumnsAreMappedByScenarioKeysAsForGaitFiles) {
     ASSERT_NE(found, header.end()) << w;
     at.push_back(static_cast<std::size_t>(found - header.begin()));
   }
-  const fs::path dir = scratch("mapped");
+  const fs::path dir = scratch.path() / "mapped";
   fs::create_directories(dir);
   {
     std::ofstream out(dir / "rig.csv");
@@ -126,21 +134,18 @@ TEST(CalibrateCommand, ColumnsAreMappedByScenarioKeysAsForGaitFiles) {
              << "  knee.angle_column = \"-knee_extension_deg\"\n  hip.command_column = \"u_hip\"\n"
              << "  knee.command_column = \"u_knee\"\n}\n";
   }
-  const fs::path out = scratch("mapped_out");
+  const fs::path out = scratch.path() / "out";
   const CommandRun r =
       runCommand(addCalibrateCommand, "calibrate",
                  {(dir / "rig.csv").string(), (dir / "rig.rehab").string(), "--fit", "plant.knee.friction.coulomb", "-o",
                   out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("muscle pressures"), std::string::npos) << r.out;  // the file has none
-  const std::string fragment = readText(out / "calibration.rehab");
-  const std::string key = "plant.knee.friction.coulomb = ";
-  const auto found = fragment.find(key);
-  ASSERT_NE(found, std::string::npos) << fragment;
-  EXPECT_NEAR(std::stod(fragment.substr(found + key.size())), 0.3, 0.03) << fragment;
+  expectKneeFrictionFound(out);
+  if (HasFatalFailure()) return;
 
   // A written pressure column the file lacks: a located error, no output.
-  const fs::path bad_out = scratch("mapped_bad");
+  const fs::path bad_out = scratch.path() / "bad_out";
   const CommandRun bad = runCommand(
       addCalibrateCommand, "calibrate",
       {(dir / "rig.csv").string(), (dir / "rig.rehab").string(), "--set", "measured.hip.anterior_pressure_column=\"p_ha\"",
