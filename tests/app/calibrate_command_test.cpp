@@ -12,6 +12,7 @@
 
 #include "app/commands.h"
 #include "tests/app/command_runner.h"
+#include "tests/support/read_text.h"
 #include "tests/support/scratch_folder.h"
 
 namespace rehab::app {
@@ -22,12 +23,7 @@ namespace fs = std::filesystem;
 using testing::CommandRun;
 using testing::runCommand;
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rehab::testing::readText;
 
 // The measured run both identification tests calibrate from: 6 s of the
 // default scenario with 0.3 N m of Coulomb friction at the knee and 0.05 deg

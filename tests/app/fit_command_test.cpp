@@ -3,7 +3,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include "app/commands.h"
 #include "tests/app/command_runner.h"
 #include "io/fit_summary_json.h"
+#include "tests/support/read_text.h"
 
 namespace rehab::app {
 namespace {
@@ -23,10 +23,7 @@ using testing::runCommand;
 
 CommandRun runFitCommand(std::vector<std::string> args) { return runCommand(addFitCommand, "fit", std::move(args)); }
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using rehab::testing::readText;
 
 TEST(FitCommand, PrintsTheSummaryWithTheTorqueUsedAndWritesReferenceCsv) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / "rehabsim_fit_command_test";

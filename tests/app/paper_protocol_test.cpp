@@ -20,18 +20,14 @@
 #include "dsl/embedded_scenarios.h"
 #include "io/batch_summary.h"
 #include "io/run_files.h"
+#include "tests/support/read_text.h"
 
 namespace rehab::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using rehab::testing::readText;
 
 const fs::path kGoldenFile = fs::path(REHABSIM_SOURCE_DIR) / "tests/app/data/paper_protocol_metrics.json";
 

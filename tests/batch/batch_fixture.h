@@ -12,6 +12,7 @@
 
 #include "app/batch_runner.h"
 #include "io/batch_summary.h"
+#include "tests/support/read_text.h"
 
 namespace rehab::app::testing {
 
@@ -32,12 +33,7 @@ inline fs::path freshFolder(const std::string& name) {
   return folder;
 }
 
-inline std::string readText(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using rehab::testing::readText;
 
 struct BatchRun {
   int exit_code = -1;

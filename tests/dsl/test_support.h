@@ -9,17 +9,13 @@
 #include <vector>
 
 #include "dsl/load_scenario.h"
+#include "tests/support/read_text.h"
 
 namespace rehab::dsl::testing {
 
 inline std::filesystem::path sourceDir() { return REHABSIM_SOURCE_DIR; }
 
-inline std::string readText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using rehab::testing::readText;
 
 // The invalid scenario files (tests/dsl/invalid/NAME.rehab, each with its
 // NAME.expected diagnostics), by name, sorted.

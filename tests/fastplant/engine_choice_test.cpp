@@ -17,18 +17,14 @@
 #include "io/batch_summary.h"
 #include "io/run_files.h"
 #include "render/html_report.h"
+#include "tests/support/read_text.h"
 
 namespace rehab::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using rehab::testing::readText;
 
 fs::path scratch(const std::string& name) {
   const fs::path path = fs::temp_directory_path() / ("rehabsim_fastplant_" + name + "_" + std::to_string(::getpid()));

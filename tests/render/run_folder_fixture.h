@@ -14,6 +14,7 @@
 #include "io/run_folder.h"
 #include "io/staged_output.h"
 #include "tests/render/synthetic_run.h"
+#include "tests/support/read_text.h"
 #include "tests/support/scratch_folder.h"
 
 namespace rehab::testing {
@@ -40,13 +41,6 @@ inline std::vector<std::string> folderEntries(const std::filesystem::path& folde
   }
   std::sort(names.begin(), names.end());
   return names;
-}
-
-inline std::string readText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace rehab::testing
