@@ -1,6 +1,7 @@
 #pragma once
 // Runs one `rehabsim` subcommand in the test process, as main() would, and
-// captures its exit code and output.
+// captures its exit code and output: a command line CLI11 refuses is exit
+// code 2 (kExitUsage), as from main().
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -24,11 +25,15 @@ inline CommandRun runCommand(void (*add)(CLI::App&, Action&), const std::string&
   add(root, action);
   args.insert(args.begin(), name);
   std::vector<std::string> reversed(args.rbegin(), args.rend());
-  root.parse(reversed);
   CommandRun run;
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
-  run.exit_code = action();
+  try {
+    root.parse(reversed);
+    run.exit_code = action ? action() : kExitUsage;
+  } catch (const CLI::ParseError&) {
+    run.exit_code = kExitUsage;
+  }
   std::fflush(stdout);
   run.err = ::testing::internal::GetCapturedStderr();
   run.out = ::testing::internal::GetCapturedStdout();

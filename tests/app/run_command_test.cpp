@@ -9,6 +9,7 @@
 #include "app/batch_runner.h"
 #include "app/commands.h"
 #include "io/run_folder.h"
+#include "tests/app/command_runner.h"
 #include "tests/support/scratch_folder.h"
 
 namespace rehab::app {
@@ -16,30 +17,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandOutput {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
+using testing::CommandRun;
 
-CommandOutput runRun(std::vector<std::string> args) {
-  CLI::App root{"rehabsim"};
-  Action action;
-  addRunCommand(root, action);
-  args.insert(args.begin(), "run");
-  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
-  CommandOutput result;
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  try {
-    root.parse(args);
-    result.code = action ? action() : kExitUsage;
-  } catch (const CLI::ParseError&) {
-    result.code = kExitUsage;
-  }
-  result.out = ::testing::internal::GetCapturedStdout();
-  result.err = ::testing::internal::GetCapturedStderr();
-  return result;
+CommandRun runRun(std::vector<std::string> args) {
+  return testing::runCommand(addRunCommand, "run", std::move(args));
 }
 
 std::string lastLine(const std::string& text) {
@@ -60,10 +41,10 @@ fs::path writeScenario(const fs::path& folder, const std::string& extra) {
 }
 
 TEST(RunCommand, WritesTheReportAndPlotsByDefaultAndPrintsItsPathLast) {
-  testing::ScratchFolder scratch;
+  rehab::testing::ScratchFolder scratch;
   const fs::path folder = scratch.path() / "out";
-  const CommandOutput r = runRun({"--duration", "0.5", "-o", folder.string()});
-  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const CommandRun r = runRun({"--duration", "0.5", "-o", folder.string()});
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_TRUE(fs::is_regular_file(folder / io::run_folder::kReport));
   EXPECT_TRUE(fs::is_regular_file(folder / "plots" / "angles.svg"));
   EXPECT_FALSE(fs::exists(folder / io::run_folder::kFrames));  // opt-in
@@ -72,18 +53,18 @@ TEST(RunCommand, WritesTheReportAndPlotsByDefaultAndPrintsItsPathLast) {
   EXPECT_NE(r.out.find("knee"), std::string::npos) << r.out;  // the metrics table before it
 
   // -q: no scenario line, the table and still the report's path, last.
-  const CommandOutput quiet = runRun({"--duration", "0.5", "-q", "-o", folder.string()});
-  ASSERT_EQ(quiet.code, kExitOk) << quiet.err;
+  const CommandRun quiet = runRun({"--duration", "0.5", "-q", "-o", folder.string()});
+  ASSERT_EQ(quiet.exit_code, kExitOk) << quiet.err;
   EXPECT_EQ(quiet.out.find("scenario:"), std::string::npos) << quiet.out;
   EXPECT_EQ(lastLine(quiet.out), "report: " + (folder / io::run_folder::kReport).string()) << quiet.out;
 }
 
 TEST(RunCommand, TheScenarioCanTurnTheReportOff) {
-  testing::ScratchFolder scratch;
+  rehab::testing::ScratchFolder scratch;
   const fs::path file = writeScenario(scratch.path(), "  output { report = no  plots = no }\n");
   const fs::path folder = scratch.path() / "out";
-  const CommandOutput r = runRun({file.string(), "-o", folder.string()});
-  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const CommandRun r = runRun({file.string(), "-o", folder.string()});
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_TRUE(fs::is_regular_file(folder / io::run_folder::kMetrics));
   EXPECT_FALSE(fs::exists(folder / io::run_folder::kReport));
   EXPECT_FALSE(fs::exists(folder / "plots"));
@@ -91,22 +72,22 @@ TEST(RunCommand, TheScenarioCanTurnTheReportOff) {
 
   // The same from the command line.
   const fs::path other = scratch.path() / "other";
-  const CommandOutput s = runRun({"--duration", "0.5", "--set", "output.report=no", "-o", other.string()});
-  ASSERT_EQ(s.code, kExitOk) << s.err;
+  const CommandRun s = runRun({"--duration", "0.5", "--set", "output.report=no", "-o", other.string()});
+  ASSERT_EQ(s.exit_code, kExitOk) << s.err;
   EXPECT_FALSE(fs::exists(other / io::run_folder::kReport));
   EXPECT_TRUE(fs::exists(other / "plots"));
 }
 
 TEST(RunCommand, WritesToTheScenariosOutputDirectoryRelativeToItsFile) {
-  testing::ScratchFolder scratch;
+  rehab::testing::ScratchFolder scratch;
   const fs::path file = writeScenario(scratch.path(), "  output { directory = \"results/short\" }\n");
   // From another working folder: the directory is the file's, not the cwd's.
   const fs::path cwd = fs::current_path();
   fs::create_directories(scratch.path() / "elsewhere");
   fs::current_path(scratch.path() / "elsewhere");
-  const CommandOutput r = runRun({file.string()});
+  const CommandRun r = runRun({file.string()});
   fs::current_path(cwd);
-  ASSERT_EQ(r.code, kExitOk) << r.err;
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
   const fs::path folder = scratch.path() / "results" / "short";
   EXPECT_TRUE(fs::is_regular_file(folder / io::run_folder::kMetrics));
   EXPECT_TRUE(fs::is_regular_file(folder / io::run_folder::kReport));
@@ -116,20 +97,20 @@ TEST(RunCommand, WritesToTheScenariosOutputDirectoryRelativeToItsFile) {
 }
 
 TEST(RunCommand, TheOutputOptionWinsOverOutputDirectory) {
-  testing::ScratchFolder scratch;
+  rehab::testing::ScratchFolder scratch;
   const fs::path file = writeScenario(scratch.path(), "  output { directory = \"from_file\" }\n");
   const fs::path folder = scratch.path() / "from_option";
-  const CommandOutput r = runRun({file.string(), "-o", folder.string()});
-  ASSERT_EQ(r.code, kExitOk) << r.err;
+  const CommandRun r = runRun({file.string(), "-o", folder.string()});
+  ASSERT_EQ(r.exit_code, kExitOk) << r.err;
   EXPECT_TRUE(fs::is_regular_file(folder / io::run_folder::kMetrics));
   EXPECT_FALSE(fs::exists(scratch.path() / "from_file"));
 }
 
 TEST(RunCommand, AnEmptyOutputDirectoryIsAnErrorAtItsPlace) {
-  testing::ScratchFolder scratch;
+  rehab::testing::ScratchFolder scratch;
   const fs::path file = writeScenario(scratch.path(), "  output { directory = \"\" }\n");
-  const CommandOutput r = runRun({file.string(), "-o", (scratch.path() / "out").string()});
-  EXPECT_EQ(r.code, kExitFailure);
+  const CommandRun r = runRun({file.string(), "-o", (scratch.path() / "out").string()});
+  EXPECT_EQ(r.exit_code, kExitFailure);
   EXPECT_NE(r.err.find("short.rehab:4:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("needs a folder name"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(scratch.path() / "out"));
@@ -138,7 +119,7 @@ TEST(RunCommand, AnEmptyOutputDirectoryIsAnErrorAtItsPlace) {
 // A batch writes each run under its own -o folder: output.directory would
 // send a sweep's runs to one folder, so the batch ignores it and says so.
 TEST(BatchOutputDirectory, IsIgnoredWithAWarningNamingTheFile) {
-  testing::ScratchFolder scratch;
+  rehab::testing::ScratchFolder scratch;
   const fs::path file = writeScenario(scratch.path(), "  output { directory = \"results\" }\n");
   BatchOptions options;
   options.inputs = {file.string()};

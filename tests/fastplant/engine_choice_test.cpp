@@ -17,6 +17,7 @@
 #include "io/batch_summary.h"
 #include "io/run_files.h"
 #include "render/html_report.h"
+#include "tests/app/command_runner.h"
 #include "tests/support/read_text.h"
 
 namespace rehab::app {
@@ -33,22 +34,14 @@ fs::path scratch(const std::string& name) {
   return path;
 }
 
+// `rehabsim args...` in-process (args[0] the subcommand); `out` gets what it
+// printed, standard output then standard error.
 int runCommand(void (*add)(CLI::App&, Action&), std::vector<std::string> args, std::string& out) {
-  CLI::App root{"rehabsim"};
-  Action action;
-  add(root, action);
-  std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  int code = kExitUsage;
-  try {
-    root.parse(args);
-    code = action ? action() : kExitUsage;
-  } catch (const CLI::ParseError&) {
-    code = kExitUsage;
-  }
-  out = ::testing::internal::GetCapturedStdout() + ::testing::internal::GetCapturedStderr();
-  return code;
+  const std::string name = args.front();
+  args.erase(args.begin());
+  const testing::CommandRun r = testing::runCommand(add, name, std::move(args));
+  out = r.out + r.err;
+  return r.exit_code;
 }
 
 TEST(EngineChoice, MetricsJsonSummaryAndReportNameTheEngine) {
