@@ -9,6 +9,7 @@
 #include "engine/reference/reference_fit_problem.h"
 #include "engine/reference/reference_fit_solver.h"
 #include "paper_conditions.h"
+#include "tests/reference/derivative_check.h"
 
 namespace rehab {
 namespace {
@@ -91,14 +92,7 @@ TEST(FourierFit, IpoptDerivativeCheckerFindsNoErrors) {
   // A start away from zero velocity, where the muscles' damping branch (a kink) switches.
   spec.start = {0.03, 0.2, -0.05, 0.02, 0.15, 0.04, -0.01, -0.35, 0.25, 0.1, -0.03, -0.12, 0.06, 0.02};
   Ipopt::SmartPtr<ReferenceFitProblem> problem = new ReferenceFitProblem(spec);
-  IpoptSettings settings;
-  settings.max_iterations = 0;
-  settings.derivative_test = "second-order";
-  settings.capture_log = true;
-  const IpoptOutcome outcome = solveFitProblem(problem, settings);
-  EXPECT_NE(outcome.log.find("derivative checker"), std::string::npos) << outcome.log;
-  EXPECT_EQ(outcome.log.find("DERIVATIVE CHECKER detected"), std::string::npos) << outcome.log;
-  EXPECT_NE(outcome.log.find("No errors detected by derivative checker"), std::string::npos) << outcome.log;
+  testing::expectDerivativeCheckerFindsNoErrors(problem);
 }
 
 // A program with every row (no screening) at two collocation points: the
@@ -119,12 +113,7 @@ TEST(FourierFit, DerivativeCheckerRunsOnEveryConstraint) {
   spec.start = {0.03, 0.2, -0.05, 0.15, 0.04, -0.35, 0.25, 0.1, -0.12, 0.06};
   Ipopt::SmartPtr<ReferenceFitProblem> problem = new ReferenceFitProblem(spec);
   EXPECT_EQ(problem->constraintCount(), 2 * 10);  // 2 points x (3 kinematic + 2 torque) x 2 joints
-  IpoptSettings settings;
-  settings.max_iterations = 0;
-  settings.derivative_test = "second-order";
-  settings.capture_log = true;
-  const IpoptOutcome outcome = solveFitProblem(problem, settings);
-  EXPECT_NE(outcome.log.find("No errors detected by derivative checker"), std::string::npos) << outcome.log;
+  testing::expectDerivativeCheckerFindsNoErrors(problem);
 }
 
 }  // namespace

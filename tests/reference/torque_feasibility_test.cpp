@@ -12,6 +12,7 @@
 #include "engine/reference/reference_fit_solver.h"
 #include "engine/reference/torque_slack_problem.h"
 #include "paper_conditions.h"
+#include "tests/reference/derivative_check.h"
 
 namespace rehab {
 namespace {
@@ -67,14 +68,7 @@ FitProblemSpec smallSpec(double load_N) {
 TEST(TorqueSlackProblem, IpoptDerivativeCheckerFindsNoErrors) {
   Ipopt::SmartPtr<ReferenceFitProblem> inner = new ReferenceFitProblem(smallSpec(200.0));
   Ipopt::SmartPtr<TorqueSlackProblem> problem = new TorqueSlackProblem(inner, 0.3, 1e-6);
-  IpoptSettings settings;
-  settings.max_iterations = 0;
-  settings.derivative_test = "second-order";
-  settings.capture_log = true;
-  const IpoptOutcome outcome = solveFitProblem(problem, settings);
-  EXPECT_NE(outcome.log.find("derivative checker"), std::string::npos) << outcome.log;
-  EXPECT_EQ(outcome.log.find("DERIVATIVE CHECKER detected"), std::string::npos) << outcome.log;
-  EXPECT_NE(outcome.log.find("No errors detected by derivative checker"), std::string::npos) << outcome.log;
+  testing::expectDerivativeCheckerFindsNoErrors(problem);
 }
 
 // The phase's verdict agrees with Ipopt on the program itself: where the
