@@ -24,6 +24,7 @@ struct TuneOptions {
   ScenarioOptions scenario;
   std::vector<std::string> across;  // --across gait.frequency=0.2Hz,0.5Hz: tune over every combination
   std::string output;               // folder for tuned_gains.rehab; empty: print only
+  TuneSettings settings;            // --joint-rounds
 };
 
 // The --set lists of the conditions: the product of the --across values, in
@@ -59,23 +60,30 @@ std::vector<std::vector<std::string>> acrossConditions(const std::vector<std::st
   return conditions;
 }
 
-std::string fragment(const Scenario& s, const TuneResult& r, const std::string& command) {
+std::string fragment(const Scenario& s, const TuneResult& r, const TuneSettings& settings, const std::string& command) {
   std::ostringstream text;
   text.precision(4);
   text << "# Gains chosen by `" << command << "` (engine/tuning/gain_tuner.h)\n"
        << "# on \"" << s.name << "\", " << (s.exoskeleton.setup == Setup::Worn ? "worn" : "bench") << " set-up\n";
-  text << "# objective " << r.objective << " (mean RMSE deg + " << TuneSettings{}.chattering_weight_deg_per_kPa_s
-       << " x mean chattering kPa/s, robust to " << TuneSettings{}.margin_factor << " x the primary gain), "
+  text << "# objective " << r.objective << " (mean RMSE deg + " << settings.chattering_weight_deg_per_kPa_s
+       << " x mean chattering kPa/s, robust to " << settings.margin_factor << " x the primary gain; "
+       << settings.joint_rounds << " per-joint rounds, shared gains " << r.shared_objective << "), "
        << r.evaluations.size() << " closed-loop runs; at the choice RMSE hip / knee " << r.rmse_deg.hip << " / "
        << r.rmse_deg.knee << " deg, chattering " << r.chattering_kPa_per_s.hip << " / " << r.chattering_kPa_per_s.knee
        << " kPa/s\n";
   text << "controller " << name(r.kind) << " {\n";
-  if (r.kind == ControllerKind::Bsmc) {
-    text << "  c1 = " << r.primary << "\n  c2 = " << r.primary << "\n";
-  } else {
-    text << "  k_s = " << r.primary << "\n";
+  const bool shared = r.primary.hip == r.primary.knee && r.input_gain_scale.hip == r.input_gain_scale.knee;
+  for (Joint j : kJoints) {
+    const std::string prefix = shared ? "" : std::string(name(j)) + ".";
+    if (r.kind == ControllerKind::Bsmc) {
+      text << "  " << prefix << "c1 = " << r.primary[j] << "\n  " << prefix << "c2 = " << r.primary[j] << "\n";
+    } else {
+      text << "  " << prefix << "k_s = " << r.primary[j] << "\n";
+    }
+    text << "  " << prefix << "input_gain_scale = " << r.input_gain_scale[j] << "\n";
+    if (shared) break;
   }
-  text << "  input_gain_scale = " << r.input_gain_scale << "\n}\n";
+  text << "}\n";
   return text.str();
 }
 
@@ -112,13 +120,13 @@ int runTune(const TuneOptions& o, const std::string& command) {
   const auto start = std::chrono::steady_clock::now();
   TuneResult result;
   try {
-    result = tuneGains(conditions);
+    result = tuneGains(conditions, o.settings);
   } catch (const std::exception& e) {
     std::cerr << "rehabsim tune: " << scenario.name << ": " << e.what() << "\n";
     return kExitFailure;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::string text = fragment(scenario, result, command);
+  std::string text = fragment(scenario, result, o.settings, command);
   if (scenarios.size() > 1) {
     std::ostringstream table;
     table.precision(4);
@@ -155,12 +163,35 @@ void addTuneCommand(CLI::App& root, Action& action) {
   sub->add_option("--across", options->across,
                   "KEY=V1,V2,...: tune one set of gains over every combination of these values (repeatable), "
                   "e.g. --across gait.frequency=0.2Hz,0.5Hz --across subject.mass=60kg,90kg");
+  sub->add_option("--joint-rounds", options->settings.joint_rounds,
+                  "Rounds of per-joint coordinate descent after the shared gains (0 = one gain pair for both joints)")
+      ->check(CLI::Range(0, 10));
+  sub->add_option("--chattering-weight", options->settings.chattering_weight_deg_per_kPa_s,
+                  "w of the objective, deg per kPa/s of chattering (default 0.002)")
+      ->check(CLI::Range(0.0, 1.0));
+  sub->add_option("--margin", options->settings.margin_factor,
+                  "m of the robust objective: the primary gains times m must also run well (default 1.25)")
+      ->check(CLI::Range(1.0, 4.0));
   sub->callback([&action, options] {
     std::string command = "rehabsim tune";
     if (!options->scenario.file.empty()) command += " " + options->scenario.file;
     if (!options->scenario.controller.empty()) command += " --controller " + options->scenario.controller;
     for (const std::string& set : options->scenario.sets) command += " --set " + set;
     for (const std::string& across : options->across) command += " --across " + across;
+    if (options->settings.joint_rounds != TuneSettings{}.joint_rounds) {
+      command += " --joint-rounds " + std::to_string(options->settings.joint_rounds);
+    }
+    std::ostringstream number;
+    number.precision(6);
+    if (options->settings.chattering_weight_deg_per_kPa_s != TuneSettings{}.chattering_weight_deg_per_kPa_s) {
+      number << options->settings.chattering_weight_deg_per_kPa_s;
+      command += " --chattering-weight " + number.str();
+      number.str("");
+    }
+    if (options->settings.margin_factor != TuneSettings{}.margin_factor) {
+      number << options->settings.margin_factor;
+      command += " --margin " + number.str();
+    }
     action = [options, command] { return runTune(*options, command); };
   });
 }

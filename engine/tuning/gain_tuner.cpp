@@ -1,6 +1,7 @@
 #include "engine/tuning/gain_tuner.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -15,6 +16,13 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 const double kScales[] = {0.5, 0.7, 1.0, 1.4, 2.0};
+
+// The primary gain and input_gain_scale of each joint.
+struct Choice {
+  PerJoint<double> primary{0.0, 0.0};
+  PerJoint<double> scale{0.0, 0.0};
+  std::array<double, 4> key() const { return {primary.hip, scale.hip, primary.knee, scale.knee}; }
+};
 
 ControllerGains withChoice(ControllerGains g, ControllerKind kind, double primary, double scale) {
   if (kind == ControllerKind::Bsmc) {
@@ -49,15 +57,17 @@ class Evaluator {
     std::vector<PerJoint<double>> chattering;
   };
 
-  const Run& run(double primary, double scale) {
-    const auto key = std::make_pair(primary, scale);
+  const Run& run(const Choice& choice) {
+    const auto key = choice.key();
     const auto found = runs_.find(key);
     if (found != runs_.end()) return found->second;
     Run r;
     double sum = 0.0;
     for (std::size_t i = 0; i < scenarios_.size(); ++i) {
       Scenario s = scenarios_[i];
-      for (Joint j : kJoints) s.controller.gains[j] = withChoice(s.controller.gains[j], s.controller.kind, primary, scale);
+      for (Joint j : kJoints) {
+        s.controller.gains[j] = withChoice(s.controller.gains[j], s.controller.kind, choice.primary[j], choice.scale[j]);
+      }
       PerJoint<double> rmse{kInfinity, kInfinity}, chattering{kInfinity, kInfinity};
       try {
         const SimulationResult sim = simulate(s, *references_[i]);
@@ -73,13 +83,15 @@ class Evaluator {
       r.chattering.push_back(chattering);
     }
     r.objective = std::isfinite(sum) ? sum / static_cast<double>(scenarios_.size()) : kInfinity;
-    out_.evaluations.push_back({primary, scale, r.objective});
+    out_.evaluations.push_back({choice.primary, choice.scale, r.objective});
     return runs_.emplace(key, std::move(r)).first->second;
   }
 
-  double robust(double primary, double scale) {
-    const double nominal = run(primary, scale).objective;
-    return std::max(nominal, run(primary * settings_.margin_factor, scale).objective);
+  double robust(const Choice& choice) {
+    const double nominal = run(choice).objective;
+    Choice margin = choice;
+    for (Joint j : kJoints) margin.primary[j] *= settings_.margin_factor;
+    return std::max(nominal, run(margin).objective);
   }
 
  private:
@@ -87,7 +99,7 @@ class Evaluator {
   std::vector<const Reference*> references_;
   TuneSettings settings_;
   TuneResult& out_;
-  std::map<std::pair<double, double>, Run> runs_;
+  std::map<std::array<double, 4>, Run> runs_;
 };
 
 // Golden-section search of f on [lo, hi] (log coordinates), a fixed number of
@@ -150,50 +162,76 @@ TuneResult tuneGains(const std::vector<TuneCondition>& conditions, const TuneSet
   }
   const PrimaryGain range = primaryGain(kind);
   if (settings.grid_points < 3 || settings.golden_iterations < 0 || !(settings.cycles > 0.0) ||
-      !(settings.margin_factor >= 1.0) || !(settings.chattering_weight_deg_per_kPa_s >= 0.0)) {
+      !(settings.margin_factor >= 1.0) || !(settings.chattering_weight_deg_per_kPa_s >= 0.0) ||
+      settings.joint_rounds < 0) {
     throw std::invalid_argument("tune: invalid settings");
   }
   TuneResult result;
   result.kind = kind;
   Evaluator evaluator(conditions, settings, result);
 
-  // 1. Grid, log-spaced in p.
+  // Steps 1-3 on the gains of `joints` (both: one shared pair), the other
+  // joint's held as in `start`; returns the choice and its J_robust.
   const double log_lo = std::log(range.min), log_hi = std::log(range.max);
   const int n = settings.grid_points;
   auto gridP = [&](int i) { return std::exp(log_lo + (log_hi - log_lo) * i / (n - 1)); };
   const int n_scales = static_cast<int>(std::size(kScales));
-  int best_i = 0, best_s = 0;
-  double best = kInfinity;
-  for (int i = 0; i < n; ++i) {
-    for (int si = 0; si < n_scales; ++si) {
-      const double J = evaluator.robust(gridP(i), kScales[si]);
-      if (J < best) {
-        best = J;
-        best_i = i;
-        best_s = si;
+  auto search = [&](const Choice& start, const std::vector<Joint>& joints) {
+    auto at = [&](double p, double s) {
+      Choice c = start;
+      for (Joint j : joints) {
+        c.primary[j] = p;
+        c.scale[j] = s;
+      }
+      return c;
+    };
+    // 1. Grid, log-spaced in p.
+    int best_i = 0, best_s = 0;
+    double best = kInfinity;
+    for (int i = 0; i < n; ++i) {
+      for (int si = 0; si < n_scales; ++si) {
+        const double J = evaluator.robust(at(gridP(i), kScales[si]));
+        if (J < best) {
+          best = J;
+          best_i = i;
+          best_s = si;
+        }
+      }
+    }
+    if (!std::isfinite(best)) return std::make_pair(start, kInfinity);
+    // 2. Golden section on log p at the best scale, between the grid neighbours.
+    const double grid_scale = kScales[best_s];
+    const double p_lo = std::log(gridP(std::max(0, best_i - 1))), p_hi = std::log(gridP(std::min(n - 1, best_i + 1)));
+    const auto [log_p, J_p] = goldenSection([&](double x) { return evaluator.robust(at(std::exp(x), grid_scale)); },
+                                            p_lo, p_hi, settings.golden_iterations, std::log(gridP(best_i)), best);
+    const double primary = std::exp(log_p);
+    // 3. Golden section on log s at that p.
+    const double s_lo = std::log(kScales[std::max(0, best_s - 1)]);
+    const double s_hi = std::log(kScales[std::min(n_scales - 1, best_s + 1)]);
+    const auto [log_s, J_s] = goldenSection([&](double x) { return evaluator.robust(at(primary, std::exp(x))); },
+                                            s_lo, s_hi, settings.golden_iterations, std::log(grid_scale), J_p);
+    return std::make_pair(at(primary, std::exp(log_s)), J_s);
+  };
+
+  auto [choice, J] = search(Choice{}, {Joint::Hip, Joint::Knee});
+  if (!std::isfinite(J)) throw std::runtime_error("tune: every grid point diverged or limit-cycled");
+  result.shared_objective = J;
+  // 4. Per joint, coordinate descent; a joint's gains change only if J_robust falls.
+  for (int round = 0; round < settings.joint_rounds; ++round) {
+    for (Joint j : kJoints) {
+      const auto [candidate, J_candidate] = search(choice, {j});
+      if (J_candidate < J) {
+        choice = candidate;
+        J = J_candidate;
       }
     }
   }
-  if (!std::isfinite(best)) throw std::runtime_error("tune: every grid point diverged or limit-cycled");
 
-  // 2. Golden section on log p at the best scale, between the grid neighbours.
-  double scale = kScales[best_s];
-  const double p_lo = std::log(gridP(std::max(0, best_i - 1))), p_hi = std::log(gridP(std::min(n - 1, best_i + 1)));
-  auto [log_p, J_p] = goldenSection([&](double x) { return evaluator.robust(std::exp(x), scale); }, p_lo, p_hi,
-                                    settings.golden_iterations, std::log(gridP(best_i)), best);
-  const double primary = std::exp(log_p);
-  // 3. Golden section on log s at that p.
-  const double s_lo = std::log(kScales[std::max(0, best_s - 1)]);
-  const double s_hi = std::log(kScales[std::min(n_scales - 1, best_s + 1)]);
-  auto [log_s, J_s] = goldenSection([&](double x) { return evaluator.robust(primary, std::exp(x)); }, s_lo, s_hi,
-                                    settings.golden_iterations, std::log(scale), J_p);
-  scale = std::exp(log_s);
-
-  result.primary = primary;
-  result.input_gain_scale = scale;
-  result.objective = J_s;
-  result.gains = withChoice(scenario.controller.gains.hip, kind, primary, scale);
-  const Evaluator::Run& chosen = evaluator.run(primary, scale);
+  result.primary = choice.primary;
+  result.input_gain_scale = choice.scale;
+  result.objective = J;
+  for (Joint j : kJoints) result.gains[j] = withChoice(scenario.controller.gains[j], kind, choice.primary[j], choice.scale[j]);
+  const Evaluator::Run& chosen = evaluator.run(choice);
   result.rmse_deg = chosen.rmse_deg.front();
   result.chattering_kPa_per_s = chosen.chattering.front();
   result.condition_rmse_deg = chosen.rmse_deg;

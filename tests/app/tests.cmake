@@ -29,4 +29,13 @@ if(TARGET rehabsim)
            --across gait.frequency=0.2Hz,0.5Hz)
   set_tests_properties(app_tune_across_conditions PROPERTIES
     PASS_REGULAR_EXPRESSION "over 2 conditions[^\n]*\n#[^\n]*gait.frequency=0.2Hz[^\n]*\n#[^\n]*gait.frequency=0.5Hz.*k_s = ")
+  # tune --joint-rounds: per-joint gains, written per joint when they differ
+  # (on the bench default scenario the knee takes a larger c than the hip).
+  add_test(NAME app_tune_joint_rounds COMMAND rehabsim tune --engine fast --joint-rounds 1)
+  set_tests_properties(app_tune_joint_rounds PROPERTIES
+    PASS_REGULAR_EXPRESSION "--joint-rounds 1`.*1 per-joint rounds.*hip\\.c1 = [0-9.]+\n  hip\\.c2 = [0-9.]+\n  hip\\.input_gain_scale = [0-9.]+\n  knee\\.c1 = ")
+  add_test(NAME app_tune_bad_chattering_weight COMMAND rehabsim tune --chattering-weight -1)
+  set_tests_properties(app_tune_bad_chattering_weight PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME app_tune_bad_margin COMMAND rehabsim tune --margin 0.5)
+  set_tests_properties(app_tune_bad_margin PROPERTIES WILL_FAIL TRUE)
 endif()

@@ -30,15 +30,19 @@ TEST(GainTuner, DeterministicBoundedAndNoWorseThanTheGrid) {
     const AnalyticReference reference(s.gait);
     const TuneResult a = tuneGains(s, reference, quickSettings());
     const TuneResult b = tuneGains(s, reference, quickSettings());
-    EXPECT_EQ(a.primary, b.primary) << name(kind);
-    EXPECT_EQ(a.input_gain_scale, b.input_gain_scale) << name(kind);
+    EXPECT_EQ(a.primary.hip, b.primary.hip) << name(kind);
+    EXPECT_EQ(a.input_gain_scale.hip, b.input_gain_scale.hip) << name(kind);
+    // Without per-joint rounds both joints get one pair.
+    EXPECT_EQ(a.primary.hip, a.primary.knee) << name(kind);
+    EXPECT_EQ(a.input_gain_scale.hip, a.input_gain_scale.knee) << name(kind);
+    EXPECT_EQ(a.objective, a.shared_objective) << name(kind);
     EXPECT_EQ(a.objective, b.objective) << name(kind);
 
     const PrimaryGain range = primaryGain(kind);
-    EXPECT_GE(a.primary, range.min * (1 - 1e-12));
-    EXPECT_LE(a.primary, range.max * (1 + 1e-12));
-    EXPECT_GE(a.input_gain_scale, 0.5 - 1e-12);
-    EXPECT_LE(a.input_gain_scale, 2.0 + 1e-12);
+    EXPECT_GE(a.primary.hip, range.min * (1 - 1e-12));
+    EXPECT_LE(a.primary.hip, range.max * (1 + 1e-12));
+    EXPECT_GE(a.input_gain_scale.hip, 0.5 - 1e-12);
+    EXPECT_LE(a.input_gain_scale.hip, 2.0 + 1e-12);
     // 3 x 5 grid points, each with its margin neighbour, plus 2 x (2 + 2)
     // golden steps with theirs, at most.
     EXPECT_LE(a.evaluations.size(), 2u * (15u + 8u));
@@ -50,8 +54,9 @@ TEST(GainTuner, DeterministicBoundedAndNoWorseThanTheGrid) {
       for (double scale : {0.5, 0.7, 1.0, 1.4, 2.0}) {
         double nominal = -1.0, margin = -1.0;
         for (const TuneEvaluation& e : a.evaluations) {
-          if (std::abs(e.primary - p) < 1e-12 * p && e.input_gain_scale == scale) nominal = e.objective;
-          if (std::abs(e.primary - 1.25 * p) < 1e-12 * p && e.input_gain_scale == scale) margin = e.objective;
+          if (e.primary.hip != e.primary.knee || e.input_gain_scale.hip != e.input_gain_scale.knee) continue;
+          if (std::abs(e.primary.hip - p) < 1e-12 * p && e.input_gain_scale.hip == scale) nominal = e.objective;
+          if (std::abs(e.primary.hip - 1.25 * p) < 1e-12 * p && e.input_gain_scale.hip == scale) margin = e.objective;
         }
         ASSERT_GE(nominal, 0.0) << "grid point not evaluated";
         ASSERT_GE(margin, 0.0) << "margin point not evaluated";
@@ -60,12 +65,12 @@ TEST(GainTuner, DeterministicBoundedAndNoWorseThanTheGrid) {
     }
     // The gains carry the choice and keep Table 1's.
     if (kind == ControllerKind::Bsmc) {
-      EXPECT_EQ(a.gains.c1, a.primary);
-      EXPECT_EQ(a.gains.c2, a.primary);
+      EXPECT_EQ(a.gains.hip.c1, a.primary.hip);
+      EXPECT_EQ(a.gains.knee.c2, a.primary.knee);
     } else {
-      EXPECT_EQ(a.gains.k_s, a.primary);
+      EXPECT_EQ(a.gains.knee.k_s, a.primary.knee);
     }
-    EXPECT_EQ(a.gains.rho, 0.025);
+    EXPECT_EQ(a.gains.hip.rho, 0.025);
   }
 }
 
@@ -87,9 +92,9 @@ TEST(GainTuner, SeveralConditionsAverageTheirObjectives) {
   ASSERT_EQ(a.evaluations.size(), b.evaluations.size());
   // The grid (its first points, before the searches diverge) is evaluated alike.
   for (std::size_t i = 0; i < 10; ++i) {
-    ASSERT_EQ(a.evaluations[i].primary, both.evaluations[i].primary);
-    ASSERT_EQ(b.evaluations[i].primary, both.evaluations[i].primary);
-    ASSERT_EQ(a.evaluations[i].input_gain_scale, both.evaluations[i].input_gain_scale);
+    ASSERT_EQ(a.evaluations[i].primary.hip, both.evaluations[i].primary.hip);
+    ASSERT_EQ(b.evaluations[i].primary.hip, both.evaluations[i].primary.hip);
+    ASSERT_EQ(a.evaluations[i].input_gain_scale.hip, both.evaluations[i].input_gain_scale.hip);
     if (!std::isfinite(a.evaluations[i].objective) || !std::isfinite(b.evaluations[i].objective)) {
       EXPECT_FALSE(std::isfinite(both.evaluations[i].objective));
       continue;
@@ -103,6 +108,55 @@ TEST(GainTuner, SeveralConditionsAverageTheirObjectives) {
   other_kind.controller.kind = ControllerKind::Smc;
   EXPECT_THROW(tuneGains({{&slow, &slow_reference}, {&other_kind, &slow_reference}}, quickSettings()), std::invalid_argument);
   EXPECT_THROW(tuneGains(std::vector<TuneCondition>{}, quickSettings()), std::invalid_argument);
+}
+
+// Per-joint rounds start from the shared choice and keep a joint's new gains
+// only where the robust objective falls: deterministic, bounded, never worse
+// than the shared pair, and each evaluation of a round changes one joint.
+TEST(GainTuner, PerJointRoundsAreNoWorseThanTheSharedGains) {
+  Scenario s;
+  s.exoskeleton.setup = Setup::Worn;
+  s.controller.gains = {defaultGains(ControllerKind::Bsmc, Setup::Worn), defaultGains(ControllerKind::Bsmc, Setup::Worn)};
+  const AnalyticReference reference(s.gait);
+  TuneSettings settings = quickSettings();
+  const TuneResult shared = tuneGains(s, reference, settings);
+  settings.joint_rounds = 1;
+  const TuneResult a = tuneGains(s, reference, settings);
+  const TuneResult b = tuneGains(s, reference, settings);
+  EXPECT_EQ(a.primary.hip, b.primary.hip);
+  EXPECT_EQ(a.primary.knee, b.primary.knee);
+  EXPECT_EQ(a.input_gain_scale.knee, b.input_gain_scale.knee);
+  EXPECT_EQ(a.shared_objective, shared.objective);
+  EXPECT_LE(a.objective, a.shared_objective);
+  // The shared stage's runs, then per joint at most 15 grid + 8 golden robust points.
+  EXPECT_LE(a.evaluations.size(), shared.evaluations.size() + 2u * 2u * (15u + 8u));
+  const PrimaryGain range = primaryGain(ControllerKind::Bsmc);
+  for (Joint j : kJoints) {
+    EXPECT_GE(a.primary[j], range.min * (1 - 1e-12)) << name(j);
+    EXPECT_LE(a.primary[j], range.max * (1 + 1e-12)) << name(j);
+    EXPECT_GE(a.input_gain_scale[j], 0.5 - 1e-12) << name(j);
+    EXPECT_LE(a.input_gain_scale[j], 2.0 + 1e-12) << name(j);
+    EXPECT_EQ(a.gains[j].c1, a.primary[j]) << name(j);
+    EXPECT_EQ(a.gains[j].input_gain_scale, a.input_gain_scale[j]) << name(j);
+  }
+  // In the hip's search the knee keeps the shared pair (or its margin point).
+  const std::size_t first = shared.evaluations.size();
+  ASSERT_GT(a.evaluations.size(), first);
+  for (std::size_t i = first; i < first + 10; ++i) {
+    const TuneEvaluation& e = a.evaluations[i];
+    EXPECT_EQ(e.input_gain_scale.knee, shared.input_gain_scale.knee) << i;
+    EXPECT_TRUE(e.primary.knee == shared.primary.knee || e.primary.knee == 1.25 * shared.primary.knee) << i;
+  }
+  // The choice's objective is its recorded run's (or its margin's, if larger).
+  double nominal = -1.0;
+  for (const TuneEvaluation& e : a.evaluations) {
+    if (e.primary.hip == a.primary.hip && e.primary.knee == a.primary.knee &&
+        e.input_gain_scale.hip == a.input_gain_scale.hip && e.input_gain_scale.knee == a.input_gain_scale.knee) {
+      nominal = e.objective;
+    }
+  }
+  ASSERT_GE(nominal, 0.0);
+  EXPECT_GE(a.objective, nominal);
 }
 
 TEST(GainTuner, PidIsNotTuned) {
