@@ -26,6 +26,31 @@ namespace rehab {
 // output here. SMC keeps Table 1's alpha = 0.1 /s, so its angle error
 // converges at 0.1 /s whatever k_s: it stays behind BSMC, as SPEC section 9
 // warns.
+//
+// Variants of the same procedure, tried for issue 9's band (worn RMSE at most
+// 1.5 x the bench's per joint, 60/70/90 kg x 0.2/0.5 Hz, 2 cycles) and not
+// adopted: each set-up tuned by the same variant, bench
+// `--across gait.frequency=0.2Hz,0.5Hz`, worn
+// `--across subject.mass=60kg,90kg --across gait.frequency=0.2Hz,0.5Hz`
+// (`--engine fast`); worst worn / bench RMSE ratio over the 12 cells (the
+// chattering ratio stayed within 2 in all):
+//   w [deg per kPa/s]                        0.0005  0.001  0.002  0.004
+//   these defaults (w 0.002, one condition)  -       -      2.06   -      BSMC
+//                                            -       -      1.93   -      SMC
+//   shared gains                             2.23    2.22   2.07   2.12   BSMC
+//                                            2.57    2.52   2.74   3.11   SMC
+//   per joint (--joint-rounds 1)             4.02    2.57   2.41   2.68   BSMC
+//                                            2.09    3.23   2.23   2.37   SMC
+//   shared, w 0.002, margin m 1.1 / 1.5: BSMC 1.95 / 2.30, SMC 3.16 / 1.82;
+//   SMC's 1.82 comes from a worse bench (0.2 Hz: 0.223 / 1.251 deg against
+//   these defaults' 0.134 / 0.804), BSMC's 1.95 leaves the same 7 of 12
+//   cells out of the band as these defaults with less margin.
+// Per-joint gains lower the objective (bench BSMC across 0.2 / 0.5 Hz: 1.096
+// -> 0.855; worn across the 4 conditions: 1.279 -> 1.187), but the bench,
+// whose hip and knee can take different, larger gains, gains more than the
+// worn leg, whose gains the inertia caps (tests/engine/worn_tracking_test.cpp,
+// TheGainLimitIsTheInertiaNotTheValve): the ratio grows. Hence one pair for
+// both joints by default; `--joint-rounds` is there for a user's own scenario.
 ControllerGains defaultGains(ControllerKind kind, Setup setup) {
   ControllerGains g;  // Table 1, BSMC: rho 0.025, alpha 0.1, beta 1, gamma 0.5
   const bool worn = setup == Setup::Worn;

@@ -47,12 +47,16 @@ class WornTracking : public ::testing::TestWithParam<Case> {};
 // and the tde estimator with its 2 Hz correction of the nominal model, which
 // worn includes the normative passive moments (controller.passive_model).
 // That model took SMC's worn hip from 2.0-4.2 to 0.5-1.9 times the bench and
-// BSMC's worst case from 2.35 to 2.06. What is left is the valve: the worn
-// leg has 4-5 times the bench's inertia behind the same valves (50 ms lag,
-// 10 ms dead time), so its gains stay softer (BSMC c = 0.070 against 0.177)
-// and the faster bench hip stays ahead; no gains of SPEC section 9's laws
-// were found that meet 1.5 with chattering within 2 at 90 kg. Each band is the
-// measured ratio rounded up by about 5 %; 0 = the 1.5.
+// BSMC's worst case from 2.35 to 2.06. What is left is the worn leg's
+// inertia, 4-5 times the bench's behind the same muscles: it caps the gains
+// SPEC section 9's laws can use (TheGainLimitIsTheInertiaNotTheValve below),
+// so the worn gains stay softer (BSMC c = 0.070 against 0.177) and the bench
+// hip stays ahead. The same procedure run across the band's conditions, with
+// per-joint gains (`rehabsim tune --joint-rounds 1`), other chattering
+// weights (0.0005-0.004) or valves without dead time does not close the gap:
+// it improves the bench at least as much (worst ratio 2.07-4.0; the table in
+// controller_config.cpp). Each band is the measured ratio rounded up by about
+// 5 %; 0 = the 1.5.
 double measuredRmseBand(ControllerKind kind, double frequency_Hz, double mass_kg, Joint j) {
   const bool fast = frequency_Hz > 0.3, light = mass_kg < 75.0, hip = j == Joint::Hip;
   if (kind == ControllerKind::Bsmc) {
@@ -113,6 +117,50 @@ TEST(WornTracking, TheNominalModelCarriesTheNormativePassiveMoments) {
   // Measured 0.339 against 0.733 deg. The knee is not better at this
   // condition (1.98 against 1.56 deg), it is at 0.2 Hz (0.80 against 1.26).
   EXPECT_LT(a.joint.hip.rmse_deg, 0.6 * b.joint.hip.rmse_deg);
+}
+
+// Why the worn gains are softer than the bench's: the inertia, not the
+// valve. The bench's default gains (BSMC c = 0.1768, scale 0.7) track the
+// bench, and still do with exoskeleton links of twice the mass; with links of
+// four times the mass, or on a worn 60 kg leg, they break into a growing
+// hip-knee oscillation (about 13 Hz, the joints in antiphase, the hip command
+// saturated within 0.1 s) that ends against the range. A valve of 5 ms and no
+// dead time does not stop it, so the valve is not what limits the worn gains.
+// Measured (2 cycles, 0.2 Hz, RMSE hip / knee): bench 0.033 / 0.288, links x2
+// 0.021 / 0.147, links x4 9.4 / 16.1, worn 13.1 / 17.8, worn with the fast
+// valve 13.1 / 18.2 deg; the worn leg with its own defaults 0.068 / 0.515.
+TEST(WornTracking, TheGainLimitIsTheInertiaNotTheValve) {
+  auto withBenchGains = [](rehab::Setup setup, double mass_kg) {
+    Scenario s = trackingScenario(ControllerKind::Bsmc, setup, 0.2, mass_kg);
+    s.controller.gains = {defaultGains(ControllerKind::Bsmc, rehab::Setup::Bench),
+                         defaultGains(ControllerKind::Bsmc, rehab::Setup::Bench)};
+    s.simulation.engine = PlantEngine::Fast;  // equal to Simbody within 1e-9 (tested elsewhere)
+    return s;
+  };
+  auto heavierLinks = [](Scenario s, double factor) {
+    s.exoskeleton.thigh_link.mass_kg *= factor;
+    s.exoskeleton.shank_link.mass_kg *= factor;
+    return s;
+  };
+  const Scenario bench = withBenchGains(rehab::Setup::Bench, 70.0);
+  Scenario worn = withBenchGains(rehab::Setup::Worn, 60.0);
+  Scenario worn_fast_valve = worn;
+  for (Joint j : kJoints) {
+    worn_fast_valve.exoskeleton.actuators[j].valve.time_constant_s = 0.005;
+    worn_fast_valve.exoskeleton.actuators[j].valve.dead_time_s = 0.0;
+  }
+  Scenario worn_defaults = trackingScenario(ControllerKind::Bsmc, Setup::Worn, 0.2, 60.0);
+  worn_defaults.simulation.engine = PlantEngine::Fast;
+  const RunMetrics b = track(bench), b2 = track(heavierLinks(bench, 2.0)), b4 = track(heavierLinks(bench, 4.0));
+  const RunMetrics w = track(worn), wf = track(worn_fast_valve), wd = track(worn_defaults);
+  for (Joint j : kJoints) {
+    EXPECT_LT(b.joint[j].rmse_deg, 0.5) << name(j);
+    EXPECT_LT(b2.joint[j].rmse_deg, 0.5) << name(j);
+    EXPECT_GT(b4.joint[j].rmse_deg, 5.0) << name(j);
+    EXPECT_GT(w.joint[j].rmse_deg, 5.0) << name(j);
+    EXPECT_GT(wf.joint[j].rmse_deg, 5.0) << name(j);
+    EXPECT_LT(wd.joint[j].rmse_deg, 0.6) << name(j);
+  }
 }
 
 // The dead time no longer breaks the worn loop: the measurement,
