@@ -8,12 +8,13 @@ namespace rehab {
 
 BsmcController::BsmcController(ZetaEstimator zeta, const ControllerGains& gains,
                              ValveCompensation compensation)
-    : gains_(gains), compensation_(compensation), zeta_hat_(zeta, gains.zeta_cutoff_Hz) {
+    : gains_(gains), compensator_(compensation, zeta, gains.zeta_cutoff_Hz), zeta_hat_(zeta, gains.zeta_cutoff_Hz) {
   checkGains(gains_);
 }
 
 void BsmcController::reset() {
   zeta_hat_.reset();
+  compensator_.reset();
   first_sample_ = true;
   previous_y2_star_rad_s2_ = 0.0;
 }
@@ -21,10 +22,12 @@ void BsmcController::reset() {
 double BsmcController::command_Pa(const ControlInput& measured) {
   const double lambda_hat = checkedLambdaHat(measured, gains_.input_gain_scale);
   // zeta_hat from the measured signals (the tde estimate needs a(k-1) and the
-  // acting command); the law below sees the measured state, or with the
-  // predictor the state one dead time ahead.
-  const double zeta_hat = zeta_hat_.estimate_rad_s2(measured, lambda_hat);
-  const ControlInput in = lawInput(compensation_, measured, zeta_hat_.valve(), zeta_hat, lambda_hat);
+  // acting command); the law below sees the measured state and it, or with
+  // the predictor both one dead time ahead (ValveCompensator).
+  const double zeta_hat_measured = zeta_hat_.estimate_rad_s2(measured, lambda_hat);
+  const LawView view = compensator_.view(measured, zeta_hat_measured, zeta_hat_.valve());
+  const ControlInput& in = view.input;
+  const double zeta_hat = view.zeta_hat_rad_s2;
   const ControllerGains& g = gains_;
   const double Ts = in.sample_time_s;
   const double r0 = in.reference_now.angle_rad;         // y*(k)
@@ -57,6 +60,7 @@ double BsmcController::command_Pa(const ControlInput& measured) {
                                   in.command_min_Pa, in.command_max_Pa);
 
   zeta_hat_.applied(command);
+  compensator_.applied(command);
   previous_y2_star_rad_s2_ = y2_star;
   first_sample_ = false;
   return command;

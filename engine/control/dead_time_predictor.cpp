@@ -4,8 +4,8 @@
 
 namespace rehab {
 
-ControlInput predictedOverDeadTime(const ControlInput& input, const NominalValve& valve, double zeta_hat_rad_s2,
-                                   double lambda_hat) {
+ControlInput predictedOverDeadTime(const ControlInput& input, const NominalValve& valve, double zeta_rad_s2,
+                                   double lambda, double zeta_step_rad_s2) {
   const std::size_t d = valve.deadTimeSamples();
   if (d == 0) return input;  // nothing pending: the measured state is the state the command meets
   if (input.reference_ahead_samples != d) {
@@ -18,7 +18,8 @@ ControlInput predictedOverDeadTime(const ControlInput& input, const NominalValve
   double pressure = valve.pressureDifference_Pa();
   for (std::size_t m = 0; m < d; ++m) {
     const double target = valve.pendingCommand_Pa(m);
-    acceleration = zeta_hat_rad_s2 + lambda_hat * valve.intervalMean_Pa(pressure, target);
+    acceleration = zeta_rad_s2 + static_cast<double>(m) * zeta_step_rad_s2 +
+                   lambda * valve.intervalMean_Pa(pressure, target);
     pressure = valve.intervalEnd_Pa(pressure, target);
     angle += Ts * velocity;
     velocity += Ts * acceleration;
@@ -33,10 +34,32 @@ ControlInput predictedOverDeadTime(const ControlInput& input, const NominalValve
   return predicted;
 }
 
-ControlInput lawInput(ValveCompensation compensation, const ControlInput& measured, const NominalValve& valve,
-                      double zeta_hat_rad_s2, double lambda_hat) {
-  if (compensation == ValveCompensation::None) return measured;
-  return predictedOverDeadTime(measured, valve, zeta_hat_rad_s2, lambda_hat);
+ValveCompensator::ValveCompensator(ValveCompensation compensation, ZetaEstimator kind, double cutoff_Hz)
+    : compensation_(compensation), design_zeta_(kind, cutoff_Hz) {}
+
+LawView ValveCompensator::view(const ControlInput& measured, double zeta_hat_rad_s2, const NominalValve& valve) {
+  if (compensation_ == ValveCompensation::None) return {measured, zeta_hat_rad_s2};
+  const double lambda = measured.lambda_nominal;  // the design model's gain (checked > 0 with lambda_hat)
+  const double zeta_p = design_zeta_.estimate_rad_s2(measured, lambda);
+  // The drift the nominal model gives this state, with the coupling's prediction.
+  const JointCoupling& c = measured.coupling;
+  const double drift = measured.zeta_model_rad_s2 - c.inertia_ratio * c.other_reference_acceleration_rad_s2;
+  const double step = first_ ? 0.0 : drift - previous_drift_rad_s2_;
+  previous_drift_rad_s2_ = drift;
+  first_ = false;
+  const double d = static_cast<double>(valve.deadTimeSamples());
+  return {predictedOverDeadTime(measured, valve, zeta_p, lambda, step), zeta_hat_rad_s2 + d * step};
+}
+
+void ValveCompensator::applied(double command_Pa) {
+  if (compensation_ == ValveCompensation::None) return;
+  design_zeta_.applied(command_Pa);
+}
+
+void ValveCompensator::reset() {
+  design_zeta_.reset();
+  first_ = true;
+  previous_drift_rad_s2_ = 0.0;
 }
 
 }  // namespace rehab

@@ -1,6 +1,7 @@
 #pragma once
 #include "engine/control/joint_controller.h"
 #include "engine/control/nominal_valve.h"
+#include "engine/control/zeta_estimator.h"
 #include "engine/model/controller_config.h"
 
 namespace rehab {
@@ -20,14 +21,13 @@ namespace rehab {
 // the valve at k + m), for m = 0 .. d-1:
 //   mean_m  = w_m + (dP_m - w_m) (tau / Ts) (1 - exp(-Ts / tau))
 //   dP_m+1  = w_m + (dP_m - w_m) exp(-Ts / tau)
-//   a_m     = zeta_hat(k) + lambda_hat mean_m
+//   a_m     = zeta_0 + m zeta_step + lambda mean_m
 //   y_m+1   = y_m + Ts v_m,    v_m+1 = v_m + Ts a_m
 // (SPEC section 9's discrete plant, the model BSMC's y1*(k+1) already uses)
 // from y_0 = y(k), v_0 = v(k) and a(k-1) as measured. The law then sees y_d, v_d,
 // a_(d-1) in place of y(k), v(k), a(k-1) and the reference y*(k+d..k+d+2) in
-// place of y*(k..k+2). zeta_hat is the controller's own estimate (the tde
-// estimate from measured a(k-1) and the acting command), held over the
-// horizon.
+// place of y*(k..k+2). zeta_step [rad/s^2 per sample] is the drift's change
+// per sample over the horizon (ValveCompensator; 0 holds zeta_0).
 //
 // Why finite-horizon and not Smith's structure: a Smith predictor adds to
 // the measurement the model's output without delay minus the model's output
@@ -39,12 +39,56 @@ namespace rehab {
 // enters as at most d Ts^2 |error| in angle, and nothing integrates.
 // Only the design model and measured signals are used, never the true plant.
 // d = 0: the prediction is the measured state and the law is unchanged.
-ControlInput predictedOverDeadTime(const ControlInput& input, const NominalValve& valve, double zeta_hat_rad_s2,
-                                   double lambda_hat);
+ControlInput predictedOverDeadTime(const ControlInput& input, const NominalValve& valve, double zeta_rad_s2,
+                                   double lambda, double zeta_step_rad_s2 = 0.0);
 
-// The state BSMC's and SMC's laws act on: the measured one (None, SPEC
-// section 9), or the one predicted over the dead time (Predictor).
-ControlInput lawInput(ValveCompensation compensation, const ControlInput& measured, const NominalValve& valve,
-                      double zeta_hat_rad_s2, double lambda_hat);
+// What BSMC's and SMC's laws act on at one sample: the state (with its
+// reference) and zeta_hat.
+struct LawView {
+  ControlInput input;
+  double zeta_hat_rad_s2 = 0.0;
+};
+
+// The valve compensation of one joint's law. None (SPEC section 9): the law
+// sees the measured state and its own zeta_hat, and this object does nothing.
+// Predictor: the law sees the state predicted one dead time d ahead and
+// zeta_hat one dead time ahead, both from the design model:
+//   - the prediction uses the design model's own input gain lambda (=
+//     ControlInput::lambda_nominal, not lambda_hat = lambda input_gain_scale)
+//     with a time-delay estimate zeta_p of its own, taken with that lambda
+//     (a second ZetaHat of the law's kind and cut-off). The law's zeta_hat
+//     holds LPF[(lambda - lambda_hat) u_act], which the 2 Hz low-pass gives
+//     late; zeta_hat + lambda_hat dP is then not the acceleration. Measured on
+//     the bench knee (SMC, 0.2 Hz): zeta_hat + lambda_hat dP - a = -20.5 v
+//     [rad/s^2], v_d 18 % short of v(k+d) and 6 times worse than no
+//     prediction at all; with zeta_p and lambda, 10 times better than none.
+//   - the drift changes over the horizon: zeta_step = z(k) - z(k-1) with
+//     z = zeta_model - kappa y*_k'' (the nominal model's drift of the measured
+//     state and the coupling's prediction; ControlInput), so a_m = zeta_p +
+//     m zeta_step + lambda mean_m, and the law's zeta_hat becomes
+//     zeta_hat(k) + d zeta_step. On the bench knee the pair's stiffness makes
+//     zeta swing by 500 rad/s^2 over a step of the gait: a zeta held at its
+//     value of k is d samples stale when the command acts.
+// Why it matters so much to SMC: SMC's alpha (Table 1: 0.1 /s) leaves the
+// angle error almost uncorrected (time constant 10 s), so a velocity error
+// of the prediction integrates into the angle; BSMC's c1 / Ts (14-35 /s)
+// corrects it (engine/control/README.md, "Valve compensation").
+class ValveCompensator {
+ public:
+  ValveCompensator(ValveCompensation compensation, ZetaEstimator kind, double cutoff_Hz);
+
+  // measured: this sample's input; zeta_hat: the law's own estimate;
+  // valve: the law's nominal valve (the commands sent so far).
+  LawView view(const ControlInput& measured, double zeta_hat_rad_s2, const NominalValve& valve);
+  // Records u(k), the saturated command of this sample.
+  void applied(double command_Pa);
+  void reset();
+
+ private:
+  ValveCompensation compensation_;
+  ZetaHat design_zeta_;            // zeta_p: the time-delay estimate with the design lambda
+  bool first_ = true;
+  double previous_drift_rad_s2_ = 0.0;  // z(k-1)
+};
 
 }  // namespace rehab

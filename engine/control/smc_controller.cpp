@@ -8,18 +8,23 @@ namespace rehab {
 
 SmcController::SmcController(ZetaEstimator zeta, const ControllerGains& gains,
                              ValveCompensation compensation)
-    : gains_(gains), compensation_(compensation), zeta_hat_(zeta, gains.zeta_cutoff_Hz) {
+    : gains_(gains), compensator_(compensation, zeta, gains.zeta_cutoff_Hz), zeta_hat_(zeta, gains.zeta_cutoff_Hz) {
   checkGains(gains_);
 }
 
-void SmcController::reset() { zeta_hat_.reset(); }
+void SmcController::reset() {
+  zeta_hat_.reset();
+  compensator_.reset();
+}
 
 double SmcController::command_Pa(const ControlInput& measured) {
   const double lambda_hat = checkedLambdaHat(measured, gains_.input_gain_scale);
-  // zeta_hat from the measured signals; the law sees the measured state, or
-  // with the predictor the state one dead time ahead.
-  const double zeta_hat = zeta_hat_.estimate_rad_s2(measured, lambda_hat);
-  const ControlInput in = lawInput(compensation_, measured, zeta_hat_.valve(), zeta_hat, lambda_hat);
+  // zeta_hat from the measured signals; the law sees the measured state and
+  // it, or with the predictor both one dead time ahead (ValveCompensator).
+  const double zeta_hat_measured = zeta_hat_.estimate_rad_s2(measured, lambda_hat);
+  const LawView view = compensator_.view(measured, zeta_hat_measured, zeta_hat_.valve());
+  const ControlInput& in = view.input;
+  const double zeta_hat = view.zeta_hat_rad_s2;
   const ControllerGains& g = gains_;
   const ReferencePoint& ref = in.reference_now;
 
@@ -32,6 +37,7 @@ double SmcController::command_Pa(const ControlInput& measured) {
   const double command = saturate((desired_acceleration - zeta_hat) / lambda_hat,
                                   in.command_min_Pa, in.command_max_Pa);
   zeta_hat_.applied(command);
+  compensator_.applied(command);
   return command;
 }
 

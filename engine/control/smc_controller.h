@@ -1,5 +1,6 @@
 #pragma once
 #include "engine/control/joint_controller.h"
+#include "engine/control/dead_time_predictor.h"
 #include "engine/control/zeta_estimator.h"
 
 namespace rehab {
@@ -22,7 +23,7 @@ class SmcController final : public JointController {
 
  private:
   ControllerGains gains_;
-  ValveCompensation compensation_;
+  ValveCompensator compensator_;
   ZetaHat zeta_hat_;
 };
 
