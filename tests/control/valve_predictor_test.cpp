@@ -84,6 +84,84 @@ TEST(DeadTimePredictor, NeedsTheReferenceOneDeadTimeAhead) {
   EXPECT_THROW(predictedOverDeadTime(inputAt(0.0, 0.0, 1), valve, 0.0, 0.005), std::invalid_argument);
 }
 
+// A drift step moves the acceleration over the horizon: a_m = z + m step + lambda dP.
+TEST(DeadTimePredictor, MovesTheDriftByItsStepOverTheHorizon) {
+  NominalValve valve(2, 0.0, kTs);
+  const double A = 1000.0, B = 3000.0, z = -4.0, step = 1.5, lambda = 0.005;
+  valve.push(A);
+  valve.push(B);
+  const ControlInput p = predictedOverDeadTime(inputAt(0.2, 0.5, 2), valve, z, lambda, step);
+  EXPECT_NEAR(p.velocity_rad_s, 0.5 + kTs * (2 * z + step + lambda * (A + B)), 1e-15);
+  EXPECT_NEAR(p.angle_rad, 0.2 + 2 * kTs * 0.5 + kTs * kTs * (z + lambda * A), 1e-15);
+  EXPECT_DOUBLE_EQ(p.previous_acceleration_rad_s2, z + step + lambda * B);
+}
+
+// An input for ValveCompensator: dead time 2 samples, no lag, the design
+// gain lambda_nominal, the drift zeta_model and the coupling to the other joint.
+ControlInput compensatorInput(double zeta_model_rad_s2, double other_reference_acceleration_rad_s2) {
+  ControlInput in = inputAt(0.2, 0.5, 2);
+  in.valve_dead_time_samples = 2;
+  in.lambda_nominal = 0.004;
+  in.zeta_model_rad_s2 = zeta_model_rad_s2;
+  in.coupling.inertia_ratio = 0.5;
+  in.coupling.other_reference_acceleration_rad_s2 = other_reference_acceleration_rad_s2;
+  return in;
+}
+
+TEST(ValveCompensator, NoneIsTheMeasuredStateAndTheLawsOwnZetaHat) {
+  ValveCompensator off(ValveCompensation::None, ZetaEstimator::TimeDelay, 2.0);
+  NominalValve valve(2, 0.0, kTs);
+  valve.push(1000.0);
+  const ControlInput in = compensatorInput(-4.0, 2.0);
+  const LawView v = off.view(in, 123.0, valve);
+  EXPECT_EQ(v.zeta_hat_rad_s2, 123.0);
+  EXPECT_EQ(v.input.angle_rad, in.angle_rad);
+  EXPECT_EQ(v.input.velocity_rad_s, in.velocity_rad_s);
+  EXPECT_EQ(v.input.reference_now.angle_rad, in.reference_now.angle_rad);
+}
+
+// The prediction is the design model's: lambda_nominal and the estimator's
+// own zeta taken with it (here `model`: z = zeta_model - kappa y*_k''), not
+// the law's zeta_hat (123, taken with lambda_hat) nor lambda_hat. With the
+// law's zeta_hat and lambda_hat (the predictor before) the bench knee's
+// predicted velocity was 18 % short (engine/control/README.md).
+TEST(ValveCompensator, PredictsWithTheDesignGainAndItsOwnZeta) {
+  ValveCompensator on(ValveCompensation::Predictor, ZetaEstimator::Model, 0.0);
+  NominalValve valve(2, 0.0, kTs);
+  const double A = 1000.0, B = 3000.0;
+  valve.push(A);
+  valve.push(B);
+  const ControlInput in = compensatorInput(-4.0, 2.0);
+  const double z = -4.0 - 0.5 * 2.0;
+  const LawView v = on.view(in, 123.0, valve);
+  EXPECT_NEAR(v.input.velocity_rad_s, 0.5 + kTs * (2 * z + 0.004 * (A + B)), 1e-15);
+  EXPECT_EQ(v.input.reference_now.angle_rad, 1.0);
+  // First sample: no step known yet, the law's zeta_hat as it is.
+  EXPECT_EQ(v.zeta_hat_rad_s2, 123.0);
+}
+
+// From the second sample on the drift's one-sample change moves a_m over the
+// horizon and the law's zeta_hat d samples ahead: the command chosen now acts
+// d samples later.
+TEST(ValveCompensator, MovesTheDriftOverTheHorizonAndTheLawsZetaHatAhead) {
+  ValveCompensator on(ValveCompensation::Predictor, ZetaEstimator::Model, 0.0);
+  NominalValve valve(2, 0.0, kTs);
+  valve.push(1000.0);
+  valve.push(3000.0);
+  on.view(compensatorInput(-4.0, 2.0), 123.0, valve);
+  on.applied(5000.0);
+  valve.push(5000.0);  // pending now: 3000 then 5000
+  // Drift -4 - 0.5 * 2 = -5 before, 2 - 0.5 * 4 = 0 now: step 5.
+  const LawView v = on.view(compensatorInput(2.0, 4.0), 100.0, valve);
+  const double z = 0.0, step = 5.0;
+  EXPECT_NEAR(v.input.velocity_rad_s, 0.5 + kTs * (2 * z + step + 0.004 * (3000.0 + 5000.0)), 1e-14);
+  EXPECT_DOUBLE_EQ(v.input.previous_acceleration_rad_s2, z + step + 0.004 * 5000.0);
+  EXPECT_DOUBLE_EQ(v.zeta_hat_rad_s2, 100.0 + 2 * step);
+  // reset() forgets the step.
+  on.reset();
+  EXPECT_EQ(on.view(compensatorInput(2.0, 4.0), 100.0, valve).zeta_hat_rad_s2, 100.0);
+}
+
 // runNominalLoop with the command reaching the plant `dead_samples` later
 // (no lag), the controller told of the dead time and given the reference
 // that far ahead. Returns the RMS angle error [rad] after the first second.

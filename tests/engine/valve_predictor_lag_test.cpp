@@ -16,17 +16,21 @@
 namespace rehab {
 namespace {
 
-Scenario wornDefault(ControllerKind kind, ValveCompensation compensation) {
+Scenario defaultOn(Setup setup, ControllerKind kind, ValveCompensation compensation) {
   Scenario s;
   s.subject.mass_kg = 70.0;
-  s.exoskeleton.setup = Setup::Worn;
+  s.exoskeleton.setup = setup;
   s.gait.frequency_Hz = 0.2;
   s.gait.cycles = 2.0;
   s.simulation.engine = PlantEngine::Fast;  // equals Simbody (tests/fastplant)
   s.controller.kind = kind;
-  s.controller.gains = {defaultGains(kind, Setup::Worn), defaultGains(kind, Setup::Worn)};
+  s.controller.gains = {defaultGains(kind, setup), defaultGains(kind, setup)};
   s.controller.valve_compensation = {compensation, compensation};
   return s;
+}
+
+Scenario wornDefault(ControllerKind kind, ValveCompensation compensation) {
+  return defaultOn(Setup::Worn, kind, compensation);
 }
 
 SimulationResult run(const Scenario& s) {
@@ -66,23 +70,60 @@ double lag_s(const RunRecord& record, Joint j) {
   return (peak + fraction) * record.sample_time_s;
 }
 
-// Measured over 2 cycles: BSMC knee lag 11.78 ms without, 6.60 ms with the
-// predictor (RMSE 0.459 -> 0.351 deg). SMC is not helped at its worn default
-// gains (19.68 -> 20.04 ms, RMSE 0.710 -> 1.419 deg; engine/control/README.md):
-// printed, no claim.
+struct LagAndError {
+  double knee_lag_ms;
+  double knee_rmse_deg;
+  double hip_rmse_deg;
+};
+
+LagAndError measure(const Scenario& s, const char* what) {
+  const SimulationResult r = run(s);
+  const LagAndError m{1e3 * lag_s(r.record, Joint::Knee), r.metrics.joint.knee.rmse_deg, r.metrics.joint.hip.rmse_deg};
+  std::printf("%s: knee lag %.2f ms, RMSE hip / knee %.3f / %.3f deg\n", what, m.knee_lag_ms, m.hip_rmse_deg,
+              m.knee_rmse_deg);
+  return m;
+}
+
+// Measured over 2 cycles: BSMC knee lag 11.78 -> 2.88 ms, RMSE 0.459 -> 0.259
+// deg (the predictor before the design-gain prediction: 6.60 ms, 0.351 deg).
 TEST(ValvePredictor, ShortensTheWornBsmcKneeLag) {
-  for (ControllerKind kind : {ControllerKind::Bsmc, ControllerKind::Smc}) {
-    const SimulationResult off = run(wornDefault(kind, ValveCompensation::None));
-    const SimulationResult on = run(wornDefault(kind, ValveCompensation::Predictor));
-    const double lag_off_ms = 1e3 * lag_s(off.record, Joint::Knee);
-    const double lag_on_ms = 1e3 * lag_s(on.record, Joint::Knee);
-    std::printf("%s worn knee lag: none %.2f ms, predictor %.2f ms; RMSE %.3f -> %.3f deg\n", name(kind),
-                lag_off_ms, lag_on_ms, off.metrics.joint.knee.rmse_deg, on.metrics.joint.knee.rmse_deg);
-    if (kind == ControllerKind::Bsmc) {
-      EXPECT_LT(lag_on_ms, lag_off_ms - 3.0);
-      EXPECT_LT(on.metrics.joint.knee.rmse_deg, 0.9 * off.metrics.joint.knee.rmse_deg);
-    }
+  const LagAndError off = measure(wornDefault(ControllerKind::Bsmc, ValveCompensation::None), "worn BSMC, none");
+  const LagAndError on = measure(wornDefault(ControllerKind::Bsmc, ValveCompensation::Predictor), "worn BSMC, predictor");
+  EXPECT_LT(on.knee_lag_ms, off.knee_lag_ms - 5.0);
+  EXPECT_LT(on.knee_rmse_deg, 0.7 * off.knee_rmse_deg);
+}
+
+// SMC. On the bench at its default gains the predictor shortens the knee's
+// lag and lowers both joints' RMSE (measured over 2 cycles: knee lag 13.76 ->
+// 10.24 ms, RMSE hip / knee 0.140 / 0.821 -> 0.046 / 0.418 deg). Worn, SMC's default gains were tuned in the delayed
+// loop and are worse in the loop without the dead time (a valve without
+// dead time: 0.122 / 1.003 deg against 0.091 / 0.720 with it), so the worn
+// run uses the gains `rehabsim tune --controller smc --set
+// exoskeleton.setup=worn --set controller.valve_compensation=predictor
+// --engine fast` chose (k_s = 34.53, input_gain_scale = 0.6575), against
+// the worn default run without the predictor (knee lag 19.68 -> 11.98 ms,
+// RMSE 0.082 / 0.710 -> 0.073 / 0.532 deg). Undo the design-gain
+// prediction or the drift over the horizon and the bench RMSE doubles
+// instead (2.19 / 1.05 / 0.84 deg against 0.79 without the predictor, 3 cycles;
+// engine/control/README.md).
+TEST(ValvePredictor, ShortensTheSmcKneeLagAndLowersItsError) {
+  const LagAndError off = measure(defaultOn(Setup::Bench, ControllerKind::Smc, ValveCompensation::None), "bench SMC, none");
+  const LagAndError on =
+      measure(defaultOn(Setup::Bench, ControllerKind::Smc, ValveCompensation::Predictor), "bench SMC, predictor");
+  EXPECT_LT(on.knee_lag_ms, off.knee_lag_ms - 2.0);
+  EXPECT_LT(on.knee_rmse_deg, 0.7 * off.knee_rmse_deg);
+  EXPECT_LT(on.hip_rmse_deg, 0.7 * off.hip_rmse_deg);
+
+  const LagAndError worn_off = measure(wornDefault(ControllerKind::Smc, ValveCompensation::None), "worn SMC, none");
+  Scenario tuned = wornDefault(ControllerKind::Smc, ValveCompensation::Predictor);
+  for (Joint j : kJoints) {
+    tuned.controller.gains[j].k_s = 34.53;
+    tuned.controller.gains[j].input_gain_scale = 0.6575;
   }
+  const LagAndError worn_on = measure(tuned, "worn SMC, predictor, tuned with it");
+  EXPECT_LT(worn_on.knee_lag_ms, worn_off.knee_lag_ms - 4.0);
+  EXPECT_LT(worn_on.knee_rmse_deg, 0.85 * worn_off.knee_rmse_deg);
+  EXPECT_LT(worn_on.hip_rmse_deg, worn_off.hip_rmse_deg);
 }
 
 // `none` on both joints is the run without the key, sample for sample (that
