@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "engine/model/units.h"
+
 namespace rehab {
 
 ControlInput predictedOverDeadTime(const ControlInput& input, const NominalValve& valve, double zeta_rad_s2,
@@ -44,9 +46,15 @@ LawView ValveCompensator::view(const ControlInput& measured, double zeta_hat_rad
   // The drift the nominal model gives this state, with the coupling's prediction.
   const JointCoupling& c = measured.coupling;
   const double drift = measured.zeta_model_rad_s2 - c.inertia_ratio * c.other_reference_acceleration_rad_s2;
-  const double step = first_ ? 0.0 : drift - previous_drift_rad_s2_;
+  if (!first_) {
+    // dz through a first-order low-pass of cut-off kDriftStepCutoff_Hz.
+    const double time_constant_s = 1.0 / (2.0 * units::kPi * kDriftStepCutoff_Hz);
+    const double gain = measured.sample_time_s / (measured.sample_time_s + time_constant_s);
+    step_rad_s2_ += gain * (drift - previous_drift_rad_s2_ - step_rad_s2_);
+  }
   previous_drift_rad_s2_ = drift;
   first_ = false;
+  const double step = step_rad_s2_;
   const double d = static_cast<double>(valve.deadTimeSamples());
   return {predictedOverDeadTime(measured, valve, zeta_p, lambda, step), zeta_hat_rad_s2 + d * step};
 }
@@ -60,6 +68,7 @@ void ValveCompensator::reset() {
   design_zeta_.reset();
   first_ = true;
   previous_drift_rad_s2_ = 0.0;
+  step_rad_s2_ = 0.0;
 }
 
 }  // namespace rehab

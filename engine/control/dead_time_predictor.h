@@ -68,11 +68,21 @@ struct LawView {
 //     m zeta_step + lambda mean_m, and the law's zeta_hat becomes
 //     zeta_hat(k) + d zeta_step. On the bench knee the pair's stiffness makes
 //     zeta swing by 500 rad/s^2 over a step of the gait: a zeta held at its
-//     value of k is d samples stale when the command acts.
+//     value of k is d samples stale when the command acts. dz passes a
+//     first-order low-pass of kDriftStepCutoff_Hz: zeta_model holds the
+//     damping of the measured velocity, whose one-sample change is a second
+//     difference of the angle (a 0.084 deg sensor: bench knee chattering
+//     11 000 kPa/s unfiltered, 2 900 at 10 Hz, 2 000 at 2 Hz, where the
+//     ideal sensor's knee lag is no longer shortened).
 // Why it matters so much to SMC: SMC's alpha (Table 1: 0.1 /s) leaves the
 // angle error almost uncorrected (time constant 10 s), so a velocity error
 // of the prediction integrates into the angle; BSMC's c1 / Ts (14-35 /s)
 // corrects it (engine/control/README.md, "Valve compensation").
+// Cut-off of the drift step's low-pass [Hz]. No literature value: chosen by
+// measurement (default scenario, bench SMC, 0.2 Hz; ideal sensor knee RMSE
+// 0.418 deg unfiltered, 0.444 at 10 Hz, 0.545 at 2 Hz; chattering above).
+inline constexpr double kDriftStepCutoff_Hz = 10.0;
+
 class ValveCompensator {
  public:
   ValveCompensator(ValveCompensation compensation, ZetaEstimator kind, double cutoff_Hz);
@@ -89,6 +99,7 @@ class ValveCompensator {
   ZetaHat design_zeta_;            // zeta_p: the time-delay estimate with the design lambda
   bool first_ = true;
   double previous_drift_rad_s2_ = 0.0;  // z(k-1)
+  double step_rad_s2_ = 0.0;            // dz, low-passed
 };
 
 }  // namespace rehab

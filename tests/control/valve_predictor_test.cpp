@@ -140,9 +140,9 @@ TEST(ValveCompensator, PredictsWithTheDesignGainAndItsOwnZeta) {
   EXPECT_EQ(v.zeta_hat_rad_s2, 123.0);
 }
 
-// From the second sample on the drift's one-sample change moves a_m over the
-// horizon and the law's zeta_hat d samples ahead: the command chosen now acts
-// d samples later.
+// From the second sample on the drift's one-sample change, through its
+// low-pass of kDriftStepCutoff_Hz, moves a_m over the horizon and the law's
+// zeta_hat d samples ahead: the command chosen now acts d samples later.
 TEST(ValveCompensator, MovesTheDriftOverTheHorizonAndTheLawsZetaHatAhead) {
   ValveCompensator on(ValveCompensation::Predictor, ZetaEstimator::Model, 0.0);
   NominalValve valve(2, 0.0, kTs);
@@ -151,9 +151,11 @@ TEST(ValveCompensator, MovesTheDriftOverTheHorizonAndTheLawsZetaHatAhead) {
   on.view(compensatorInput(-4.0, 2.0), 123.0, valve);
   on.applied(5000.0);
   valve.push(5000.0);  // pending now: 3000 then 5000
-  // Drift -4 - 0.5 * 2 = -5 before, 2 - 0.5 * 4 = 0 now: step 5.
+  // Drift -4 - 0.5 * 2 = -5 before, 2 - 0.5 * 4 = 0 now: a change of 5, the
+  // low-pass's first step from 0 is g 5.
   const LawView v = on.view(compensatorInput(2.0, 4.0), 100.0, valve);
-  const double z = 0.0, step = 5.0;
+  const double g = kTs / (kTs + 1.0 / (2.0 * units::kPi * kDriftStepCutoff_Hz));
+  const double z = 0.0, step = g * 5.0;
   EXPECT_NEAR(v.input.velocity_rad_s, 0.5 + kTs * (2 * z + step + 0.004 * (3000.0 + 5000.0)), 1e-14);
   EXPECT_DOUBLE_EQ(v.input.previous_acceleration_rad_s2, z + step + 0.004 * 5000.0);
   EXPECT_DOUBLE_EQ(v.zeta_hat_rad_s2, 100.0 + 2 * step);

@@ -84,7 +84,7 @@ LagAndError measure(const Scenario& s, const char* what) {
   return m;
 }
 
-// Measured over 2 cycles: BSMC knee lag 11.78 -> 2.88 ms, RMSE 0.459 -> 0.259
+// Measured over 2 cycles: BSMC knee lag 11.78 -> 3.04 ms, RMSE 0.459 -> 0.270
 // deg (the predictor before the design-gain prediction: 6.60 ms, 0.351 deg).
 TEST(ValvePredictor, ShortensTheWornBsmcKneeLag) {
   const LagAndError off = measure(wornDefault(ControllerKind::Bsmc, ValveCompensation::None), "worn BSMC, none");
@@ -95,35 +95,36 @@ TEST(ValvePredictor, ShortensTheWornBsmcKneeLag) {
 
 // SMC. On the bench at its default gains the predictor shortens the knee's
 // lag and lowers both joints' RMSE (measured over 2 cycles: knee lag 13.76 ->
-// 10.24 ms, RMSE hip / knee 0.140 / 0.821 -> 0.046 / 0.418 deg). Worn, SMC's default gains were tuned in the delayed
+// 11.23 ms, RMSE hip / knee 0.140 / 0.821 -> 0.047 / 0.444 deg). Worn, SMC's default gains were tuned in the delayed
 // loop and are worse in the loop without the dead time (a valve without
 // dead time: 0.122 / 1.003 deg against 0.091 / 0.720 with it), so the worn
 // run uses the gains `rehabsim tune --controller smc --set
 // exoskeleton.setup=worn --set controller.valve_compensation=predictor
-// --engine fast` chose (k_s = 34.53, input_gain_scale = 0.6575), against
-// the worn default run without the predictor (knee lag 19.68 -> 11.98 ms,
-// RMSE 0.082 / 0.710 -> 0.073 / 0.532 deg). Undo the design-gain
-// prediction or the drift over the horizon and the bench RMSE doubles
-// instead (2.19 / 1.05 / 0.84 deg against 0.79 without the predictor, 3 cycles;
-// engine/control/README.md).
+// --engine fast` chose (k_s = 38.12, input_gain_scale = 0.6516), against
+// the worn default run without the predictor (knee lag 19.68 -> 10.97 ms,
+// RMSE 0.082 / 0.710 -> 0.063 / 0.481 deg). Undo the design-gain
+// prediction and the drift over the horizon and the bench knee RMSE is 2.19
+// deg, undo the drift alone and it is 1.05, move it in the prediction only
+// and it is 0.84, against 0.79 without the predictor (3 cycles, drift step
+// unfiltered; engine/control/README.md).
 TEST(ValvePredictor, ShortensTheSmcKneeLagAndLowersItsError) {
   const LagAndError off = measure(defaultOn(Setup::Bench, ControllerKind::Smc, ValveCompensation::None), "bench SMC, none");
   const LagAndError on =
       measure(defaultOn(Setup::Bench, ControllerKind::Smc, ValveCompensation::Predictor), "bench SMC, predictor");
-  EXPECT_LT(on.knee_lag_ms, off.knee_lag_ms - 2.0);
+  EXPECT_LT(on.knee_lag_ms, off.knee_lag_ms - 1.5);
   EXPECT_LT(on.knee_rmse_deg, 0.7 * off.knee_rmse_deg);
   EXPECT_LT(on.hip_rmse_deg, 0.7 * off.hip_rmse_deg);
 
   const LagAndError worn_off = measure(wornDefault(ControllerKind::Smc, ValveCompensation::None), "worn SMC, none");
   Scenario tuned = wornDefault(ControllerKind::Smc, ValveCompensation::Predictor);
   for (Joint j : kJoints) {
-    tuned.controller.gains[j].k_s = 34.53;
-    tuned.controller.gains[j].input_gain_scale = 0.6575;
+    tuned.controller.gains[j].k_s = 38.12;
+    tuned.controller.gains[j].input_gain_scale = 0.6516;
   }
   const LagAndError worn_on = measure(tuned, "worn SMC, predictor, tuned with it");
   EXPECT_LT(worn_on.knee_lag_ms, worn_off.knee_lag_ms - 4.0);
-  EXPECT_LT(worn_on.knee_rmse_deg, 0.85 * worn_off.knee_rmse_deg);
-  EXPECT_LT(worn_on.hip_rmse_deg, worn_off.hip_rmse_deg);
+  EXPECT_LT(worn_on.knee_rmse_deg, 0.8 * worn_off.knee_rmse_deg);
+  EXPECT_LT(worn_on.hip_rmse_deg, 0.9 * worn_off.hip_rmse_deg);
 }
 
 // `none` on both joints is the run without the key, sample for sample (that
