@@ -1,8 +1,8 @@
 // The valve compensation `predictor` (controller.valve_compensation,
-// engine/control/dead_time_predictor.h) on the worn default scenario (70 kg,
-// 0.2 Hz, each controller's worn default gains, the fitted default gait):
-// the knee's lag behind its reference is smaller with it than without, and
-// `none` is the run without the key.
+// engine/control/dead_time_predictor.h) on the default scenario (70 kg,
+// 0.2 Hz, the fitted default gait), worn and bench, BSMC and SMC: the knee's
+// lag behind its reference and the RMSE are smaller with it than without,
+// and `none` is the run without the key.
 #include <cmath>
 #include <cstdio>
 #include <vector>
