@@ -944,6 +944,9 @@ void faultKeys(Builder& b) {
   b.add("safety.torque_tare", [](KeyContext& c) {
     if (auto v = c.read.choice<TorqueTare>(c.value())) c.state.scenario.safety.torque_tare = *v;
   });
+  b.add("safety.muscle_uncertainty", [](KeyContext& c) {
+    if (auto v = c.read.choice<MuscleUncertainty>(c.value())) c.state.scenario.safety.muscle_uncertainty = *v;
+  });
   const QuantitySpec angle = q(dim::kAngle, "an angle", "deg", units::kDegToRad, 0.0, 90.0);
   const QuantitySpec speed = q(kAngularVelocity, "an angular velocity", "deg/s", units::kDegToRad, 0.0, 100000.0, true);
   const QuantitySpec time = q(dim::kTime, "a time", "ms", 1.0e-3, 0.0, 10000.0);

@@ -123,6 +123,26 @@ struct EnumNames<TorqueTare> {
       {{"handover", TorqueTare::Handover}, {"none", TorqueTare::None}}};
 };
 
+// Which muscles the supervisor's device torque estimate allows for
+// (SafetySettings::muscle_uncertainty; the equations, the trade-off and the
+// sets' source in engine/safety/safety_supervisor.h and dsl/KEYS.md):
+//   design   the design model's muscles only (the datasheet set the
+//            engineer believes): the torque and cuff-force checks stop on
+//            its estimate.
+//   table_i  the true muscles may be any published set: the design set or
+//            one of Lilly & Quesada 2004's Table I (ideal, S1, E1, S2, E2,
+//            S3, E3), the same set in both muscles of a pair. The estimate is
+//            made for every set, each tared at handover; a check stops only
+//            when every set puts the value over its limit on the same side
+//            (certainly over), and writes a `warning` event, once per joint
+//            and check, when some set does (possibly over).
+enum class MuscleUncertainty { Design, TableI };
+template <>
+struct EnumNames<MuscleUncertainty> {
+  static constexpr std::array<EnumName<MuscleUncertainty>, 2> table{
+      {{"design", MuscleUncertainty::Design}, {"table_i", MuscleUncertainty::TableI}}};
+};
+
 // `safety { }`: the supervisor's limits and detectors (engine/safety/).
 // Sources and reasons of each default: dsl/KEYS.md.
 struct SafetySettings {
@@ -137,6 +157,7 @@ struct SafetySettings {
   double max_torque_Nm = 0.0;        // 0: no device torque limit
   double max_cuff_force_N = 250.0;
   TorqueTare torque_tare = TorqueTare::Handover;
+  MuscleUncertainty muscle_uncertainty = MuscleUncertainty::Design;
   // Look-ahead of the range check: a detection when angle + speed x lookahead
   // leaves the range (the joint would leave it before a stop takes hold).
   double lookahead_s = 0.05;
@@ -198,15 +219,18 @@ struct SafetySettings {
   double safe_within_s = 0.1;
 };
 
-// One line of events.csv.
-enum class EventKind { Fault, Detection, Stop, Limit, Safe };
+// One line of events.csv. A warning is the supervisor's notice of a value
+// that may be over a limit but is not certainly over it (it does not stop
+// the run; MuscleUncertainty::TableI).
+enum class EventKind { Fault, Detection, Stop, Limit, Safe, Warning };
 template <>
 struct EnumNames<EventKind> {
-  static constexpr std::array<EnumName<EventKind>, 5> table{{{"fault", EventKind::Fault},
+  static constexpr std::array<EnumName<EventKind>, 6> table{{{"fault", EventKind::Fault},
                                                              {"detection", EventKind::Detection},
                                                              {"stop", EventKind::Stop},
                                                              {"limit", EventKind::Limit},
-                                                             {"safe", EventKind::Safe}}};
+                                                             {"safe", EventKind::Safe},
+                                                             {"warning", EventKind::Warning}}};
 };
 struct RunEvent {
   double time_s = 0.0;

@@ -42,7 +42,12 @@ PerJoint<AngleRange> safetyLimits(const SafetySettings& s, const PerJoint<AngleR
 }
 
 SafetySupervisor::SafetySupervisor(const SafetySettings& settings, const SupervisedDevice& device, double Ts)
-    : settings_(settings), device_(device), Ts_(Ts) {
+    : settings_(settings),
+      device_(device),
+      Ts_(Ts),
+      hypotheses_(muscleHypotheses(settings.muscle_uncertainty, device.actuators)),
+      torque_offset_Nm_(hypotheses_.size(), PerJoint<double>{0.0, 0.0}),
+      torque_Nm_(hypotheses_.size(), 0.0) {
   speed_gain_ = Ts / (Ts + 1.0 / (2.0 * units::kPi * kSpeedCutoff_Hz));
   const auto extra = static_cast<std::size_t>(
       std::lround((settings.valve_response_spread - 1.0) * std::max(0, device.valve_dead_time_samples)));
@@ -117,25 +122,7 @@ void SafetySupervisor::detect(const SupervisorInput& in, std::vector<RunEvent>& 
             events);
     }
     if (std::abs(v) > settings_.max_speed_rad_s) raise(t, joint, "speed " + deg(v) + " deg/s", events);
-    const JointActuator& a = device_.actuators[j];
-    const double Pa = in.pressure_Pa[2 * index(j)];
-    const double Pp = in.pressure_Pa[2 * index(j) + 1];
-    // The tare (the header's equation): at the first reading, at rest (v = 0).
-    // A joint whose first reading is missing keeps the untared estimate (its
-    // sensor detection stops the run in any case).
-    if (first_ && settings_.torque_tare == TorqueTare::Handover && device_.design_rest_Pa) {
-      const std::array<double, 4>& Pd = *device_.design_rest_Pa;
-      torque_offset_Nm_[j] = pairTorque(a, y, 0.0, Pa, Pp).torque_Nm -
-                             pairTorque(a, y, 0.0, Pd[2 * index(j)], Pd[2 * index(j) + 1]).torque_Nm;
-    }
-    const double torque = pairTorque(a, y, v, Pa, Pp).torque_Nm - torque_offset_Nm_[j];
-    if (settings_.max_torque_Nm > 0.0 && std::abs(torque) > settings_.max_torque_Nm) {
-      raise(t, joint, "device torque " + std::to_string(torque) + " N m", events);
-    }
-    const double lever = device_.cuff_lever_m[j];
-    if (lever > 0.0 && settings_.max_cuff_force_N > 0.0 && std::abs(torque) / lever > settings_.max_cuff_force_N) {
-      raise(t, joint, "cuff force " + std::to_string(std::abs(torque) / lever) + " N", events);
-    }
+    torqueChecks(j, y, v, in, events);
   }
   // Valves without a model: a pressure that moves away from every set-point
   // its valve may be acting on, or does not move while they are away.
@@ -167,6 +154,81 @@ void SafetySupervisor::detect(const SupervisorInput& in, std::vector<RunEvent>& 
   if (in.supply_Pa < settings_.supply_low_Pa) raise(t, "supply", "pressure low", events);
   stale_count_ = in.command_fresh ? 0 : stale_count_ + 1;
   if (stale_count_ >= settings_.overrun_samples) raise(t, "controller", "no fresh command (overrun)", events);
+}
+
+void SafetySupervisor::torqueChecks(Joint j, double y, double v, const SupervisorInput& in,
+                                    std::vector<RunEvent>& events) {
+  const double t = in.time_s;
+  const std::string joint = name(j);
+  const double Pa = in.pressure_Pa[2 * index(j)];
+  const double Pp = in.pressure_Pa[2 * index(j) + 1];
+  // The tare (the header's equation), for every muscle set against the one
+  // static torque the design leg needs at y0: at the first reading, at rest
+  // (v = 0). A joint whose first reading is missing keeps the untared
+  // estimate (its sensor detection stops the run in any case).
+  if (first_ && settings_.torque_tare == TorqueTare::Handover && device_.design_rest_Pa) {
+    const std::array<double, 4>& Pd = *device_.design_rest_Pa;
+    const double static_Nm =
+        pairTorque(device_.actuators[j], y, 0.0, Pd[2 * index(j)], Pd[2 * index(j) + 1]).torque_Nm;
+    for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
+      torque_offset_Nm_[h][j] = pairTorque(hypotheses_[h].actuators[j], y, 0.0, Pa, Pp).torque_Nm - static_Nm;
+    }
+  }
+  for (std::size_t h = 0; h < hypotheses_.size(); ++h) {
+    torque_Nm_[h] = pairTorque(hypotheses_[h].actuators[j], y, v, Pa, Pp).torque_Nm - torque_offset_Nm_[h][j];
+  }
+  const EstimateSpread torque = spreadOf(torque_Nm_);
+  if (settings_.max_torque_Nm > 0.0) {
+    const LimitVerdict verdict = judgeAgainstLimit(torque, settings_.max_torque_Nm);
+    if (verdict == LimitVerdict::CertainlyOver) {
+      raise(t, joint, "device torque " + std::to_string(nearestToZero(torque)) + " N m" + spreadText(torque, "N m"),
+            events);
+    } else if (verdict == LimitVerdict::PossiblyOver) {
+      warn(t, j, torque_warned_, "device torque", torque, settings_.max_torque_Nm, "N m", events);
+    }
+  }
+  const double lever = device_.cuff_lever_m[j];
+  if (lever > 0.0 && settings_.max_cuff_force_N > 0.0) {
+    // F = T / lever, signed (the same side of the limit as the torque).
+    EstimateSpread force = torque;
+    force.lowest /= lever;
+    force.highest /= lever;
+    const LimitVerdict verdict = judgeAgainstLimit(force, settings_.max_cuff_force_N);
+    if (verdict == LimitVerdict::CertainlyOver) {
+      raise(t, joint, "cuff force " + std::to_string(std::abs(nearestToZero(force))) + " N" + spreadText(force, "N"),
+            events);
+    } else if (verdict == LimitVerdict::PossiblyOver) {
+      warn(t, j, cuff_warned_, "cuff force", force, settings_.max_cuff_force_N, "N", events);
+    }
+  }
+}
+
+// The estimate nearest to zero of a spread on one side of zero: the least
+// the sets agree on (under `design` the one estimate).
+double SafetySupervisor::nearestToZero(const EstimateSpread& s) { return s.lowest > 0.0 ? s.lowest : s.highest; }
+
+// Under `table_i`, which sets give the extremes; nothing under `design`, so
+// its detections read as before.
+std::string SafetySupervisor::spreadText(const EstimateSpread& s, const std::string& unit) const {
+  if (hypotheses_.size() < 2) return "";
+  std::ostringstream text;
+  text.precision(4);
+  text << " under every muscle set (" << s.lowest << " " << unit << " " << hypotheses_[s.lowest_index].name << " .. "
+       << s.highest << " " << unit << " " << hypotheses_[s.highest_index].name << ")";
+  return text.str();
+}
+
+void SafetySupervisor::warn(double t, Joint j, PerJoint<bool>& warned, const std::string& what,
+                            const EstimateSpread& s, double limit, const std::string& unit,
+                            std::vector<RunEvent>& events) {
+  if (warned[j]) return;
+  warned[j] = true;
+  std::ostringstream detail;
+  detail.precision(4);
+  detail << what << " possibly over its limit " << limit << " " << unit << ", not certainly (" << s.lowest << " "
+         << unit << " " << hypotheses_[s.lowest_index].name << " .. " << s.highest << " " << unit << " "
+         << hypotheses_[s.highest_index].name << ")";
+  events.push_back({t, EventKind::Warning, name(j), detail.str()});
 }
 
 std::array<double, 4> SafetySupervisor::boostedCommands(const std::array<double, 4>& target_Pa,

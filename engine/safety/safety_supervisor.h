@@ -6,6 +6,7 @@
 
 #include "engine/model/exoskeleton.h"
 #include "engine/model/safety.h"
+#include "engine/safety/torque_hypotheses.h"
 
 namespace rehab {
 
@@ -51,7 +52,8 @@ struct SupervisorOutput {
 //   range       angle + speed x lookahead outside the joint's limit
 //   speed       |speed| above max_speed
 //   torque      |T| above max_torque, cuff force |T| / lever above
-//               max_cuff_force, T the device torque estimate (below)
+//               max_cuff_force, T the device torque estimate (below; under
+//               every muscle set it allows for, muscle_uncertainty)
 //   sensor      reading outside limit +- span margin; |dy/dt| above
 //               max_reading_rate; the same reading frozen_samples times; a
 //               reading missing missing_samples times in a row
@@ -89,6 +91,25 @@ struct SupervisorOutput {
 // so for weaker true muscles (k < 1) the estimate over-reports every change
 // of torque from handover (the safe side: it stops early), for stronger ones
 // (k > 1) it under-reports it (by (k - 1) / k of the true change).
+// Muscle uncertainty (muscle_uncertainty = table_i; default design: the
+// design model alone, as above). The true muscles may be any published set
+// X of engine/safety/torque_hypotheses.h (the design set, or one of Lilly &
+// Quesada 2004's Table I in both muscles of every pair). Each set X gets
+// its own estimate, tared against the same static torque, which is a
+// property of the leg, not of the muscles:
+//   T_X(t) = T_X(P(t), y(t), v(t)) - [T_X(P_0, y0, 0) - T_d(P_d, y0, 0)],
+// F_X = T_X / lever. Where the true muscles are set X, T_X carries no gain
+// error (only the design leg's static torque error). A check against a
+// limit L (max_torque on T, max_cuff_force on F):
+//   stops        when every set puts it over L on the same side,
+//                min_X F_X > L or max_X F_X < -L (certainly over);
+//   warns        (a `warning` event, once per joint and check, no stop) when
+//                some set does, max_X |F_X| > L (possibly over).
+// Trade-off: a real over-limit force is stopped only once the set that
+// reads it lowest passes L, i.e. later than under `design` wherever that set
+// is not the design set (the weakest-reading set decides: the warning comes
+// first). No plausible set is wrongly stopped on: a device whose muscles are
+// one of the sets is stopped only when its own estimate is over L.
 // Its speed is its own estimate: v(k) = v(k-1) + g ((y(k) - y(k-1)) / Ts - v(k-1)),
 // g = Ts / (Ts + 1 / (2 pi 20 Hz)), independent of the controller's filter.
 class SafetySupervisor {
@@ -105,6 +126,13 @@ class SafetySupervisor {
   void detect(const SupervisorInput& in, std::vector<RunEvent>& events);
   void sensorFault(Joint j, double t, const std::string& detail, std::vector<RunEvent>& events);
   void raise(double t, const std::string& source, const std::string& detail, std::vector<RunEvent>& events);
+  // The device torque and cuff-force checks of joint j (the header's
+  // equations), at the reading y and the supervisor's speed v.
+  void torqueChecks(Joint j, double y, double v, const SupervisorInput& in, std::vector<RunEvent>& events);
+  void warn(double t, Joint j, PerJoint<bool>& warned, const std::string& what, const EstimateSpread& spread,
+            double limit, const std::string& unit, std::vector<RunEvent>& events);
+  static double nearestToZero(const EstimateSpread& spread);
+  std::string spreadText(const EstimateSpread& spread, const std::string& unit) const;
   std::array<double, 4> stopSetpoints(const SupervisorInput& in);
   bool valveStill(int slot, const SupervisorInput& in);
   bool valveMovingAway(int slot, const SupervisorInput& in) const;
@@ -118,7 +146,14 @@ class SafetySupervisor {
   double Ts_;
   double speed_gain_;
   bool first_ = true;
-  PerJoint<double> torque_offset_Nm_{0.0, 0.0};  // the tare's bracket, taken at the first reading
+  // The muscle sets the torque estimate allows for ([0] the design model),
+  // each set's tare bracket per joint (taken at the first reading) and its
+  // estimate of the joint being checked.
+  std::vector<MuscleHypothesis> hypotheses_;
+  std::vector<PerJoint<double>> torque_offset_Nm_;
+  std::vector<double> torque_Nm_;
+  PerJoint<bool> torque_warned_{false, false};  // a `warning` written, once per joint and check
+  PerJoint<bool> cuff_warned_{false, false};
   PerJoint<double> previous_reading_rad_{0.0, 0.0};
   PerJoint<double> speed_rad_s_{0.0, 0.0};
   PerJoint<int> same_count_{0, 0};
