@@ -93,31 +93,34 @@ double peakCuffForce_N(const SimulationResult& r, Joint j) {
 }
 
 TEST(TableITrueOverLimit, AStrongTrueSetThatPassesTheCuffLimitIsStillStopped) {
-  // True muscles S3 (F1 1.99 N/kPa against the design's 1.39) at 0.2 Hz
-  // under the load ramp, no fault: without the supervisor the true hip cuff
-  // force passes the 250 N limit (the premise: a stop here is not false).
-  const std::vector<std::string> condition{"gait.frequency=0.2Hz", "load=0 N -> 75.44 N over 15 s",
-                                            "controller=bsmc"};
-  const Reference& reference = testing::conditionReference(conditionRun("", "design", "", condition));
-  const SimulationResult off =
-      simulate(conditionRun("S3", "off", "", condition), reference);
+  // True muscles S3 (F1 1.99 N/kPa against the design's 1.39) on an 81 kg,
+  // 1.63 m subject (a Monte-Carlo draw of monte_carlo_paper.rehab), no
+  // fault: without the supervisor the true hip cuff force passes the 250 N
+  // limit (the premise: a stop here is not false).
+  const std::string subject = "S3]  subject.mass = choice[81 kg]  subject.height = choice[1.63 m";
+  const SimulationResult off = simulate(conditionRun(subject, "off"), nominalReference());
   const double limit_N = SafetySettings{}.max_cuff_force_N;
   ASSERT_GT(peakCuffForce_N(off, Joint::Hip), 1.1 * limit_N);
 
-  // table_i: stopped by the hip cuff force, every set agreeing.
-  const SimulationResult on = simulate(conditionRun("S3", "table_i", "", condition), reference);
+  // table_i: stopped by the hip cuff force, every set agreeing, no earlier
+  // than the design model alone stops it (the trade-off).
+  const SimulationResult by_design = simulate(conditionRun(subject, "design"), nominalReference());
+  const SimulationResult on = simulate(conditionRun(subject, "table_i"), nominalReference());
+  const RunEvent* design_detection = firstOf(by_design, EventKind::Detection);
   const RunEvent* detection = firstOf(on, EventKind::Detection);
+  ASSERT_NE(design_detection, nullptr);
   ASSERT_NE(detection, nullptr);
   EXPECT_EQ(detection->source, "hip");
   EXPECT_EQ(detection->detail.rfind("cuff force", 0), 0u) << describe(detection);
   EXPECT_NE(detection->detail.find("under every muscle set"), std::string::npos) << describe(detection);
+  EXPECT_GE(detection->time_s, design_detection->time_s);
+  ASSERT_NE(firstOf(on, EventKind::Stop), nullptr);
   // The warning came first, or with it.
   const RunEvent* warning = firstOf(on, EventKind::Warning);
   ASSERT_NE(warning, nullptr);
   EXPECT_LE(warning->time_s, detection->time_s);
-  // At the detection the true hip cuff force is near the limit: the
-  // stop is not an early one (within 10 % of the limit, the design leg's
-  // static torque error of the tare).
+  // At the detection the true hip cuff force is near the limit (within
+  // 10 %): the stop is not an early one.
   for (const RunSample& sample : on.record.samples) {
     if (sample.time_s < detection->time_s - 1e-9) continue;
     EXPECT_GT(std::abs(sample.joint.hip.cuff_force_N), 0.9 * limit_N) << sample.time_s;
