@@ -12,7 +12,7 @@ namespace rehab::io {
 
 // events.csv of a run folder (io/run_folder.h): one row per event, in time order,
 //   time_s,kind,source,detail
-// kind: fault, detection, stop, limit, safe (engine/model/safety.h EventKind).
+// kind: fault, detection, stop, limit, safe, warning (engine/model/safety.h EventKind).
 // Fields holding ',', '"' or a line break are quoted (RFC 4180).
 std::string eventsCsv(const std::vector<RunEvent>& events);
 // Reads it back; throws std::runtime_error naming the file and line of a problem.
