@@ -144,6 +144,12 @@ struct SafetySettings {
   double sensor_span_margin_rad = 30.0 * 3.14159265358979323846 / 180.0;  // out of range: beyond limit + this
   double max_reading_rate_rad_s = 1000.0 * 3.14159265358979323846 / 180.0;
   int frozen_samples = 10;
+  // How far a healthy joint may lag its plan: a repeating reading is judged
+  // frozen only if the plan moved at every lag up to this (a joint turning
+  // after its plan has turned is not a frozen sensor). Assumed, no source:
+  // twice the 40 ms by which the worn leg under plant.realism = lab turned
+  // after its plan at 0.5 Hz, rounded up (dsl/KEYS.md).
+  double frozen_lag_s = 0.1;
   int missing_samples = 1;           // a detection after this many missing readings in a row
   int overrun_samples = 2;           // a detection after this many controller samples missed in a row
   // Valve: pressure away from the supervisor's own valve model by more than
@@ -156,6 +162,12 @@ struct SafetySettings {
   // plant.realism's lab valve is 1.6 to 2.4 times slower). Assumed, no
   // source: 3 covers the lab preset's ranges (dsl/KEYS.md).
   double valve_response_spread = 3.0;
+  // The supply a regulator may need above its output: the ITV series sets at
+  // most the supply less 0.1 MPa (catalogue figure, recalled, not read from
+  // a stored copy; plant.realism's lab preset uses the same). The
+  // supervisor accepts any highest output between the measured supply less
+  // this and the supply itself (dsl/KEYS.md).
+  double valve_supply_margin_Pa = 100.0e3;
   // Model-free valve checks (no valve model; dsl/KEYS.md gives the
   // reasoning). A healthy valve's pressure moves towards the target it acts
   // on. While every set-point it may be acting on (told over the accepted

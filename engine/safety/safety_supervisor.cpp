@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "engine/model/units.h"
@@ -51,6 +52,10 @@ SafetySupervisor::SafetySupervisor(const SafetySettings& settings, const Supervi
   // one sample: the last spread x dead time samples' and the sample's.
   told_history_.assign(extra + static_cast<std::size_t>(std::max(0, device.valve_dead_time_samples)) + 1,
                        std::array<double, 4>{});
+  told_low_history_ = told_history_;
+  // The plan over the longest repeat judged in full (2 s) and the lag.
+  planned_history_.assign(static_cast<std::size_t>(std::lround((2.0 + settings.frozen_lag_s) / Ts)) + 1,
+                          PerJoint<double>{0.0, 0.0});
 }
 
 void SafetySupervisor::raise(double t, const std::string& source, const std::string& detail,
@@ -85,25 +90,15 @@ void SafetySupervisor::detect(const SupervisorInput& in, std::vector<RunEvent>& 
     if (y < limit.min_rad - settings_.sensor_span_margin_rad || y > limit.max_rad + settings_.sensor_span_margin_rad) {
       sensorFault(j, t, "reading out of range (" + deg(y) + " deg)", events);
     }
-    if (first_) planned_at_repeat_rad_[j] = in.planned_rad[j];
     if (!first_) {
       const double rate = (y - previous_reading_rad_[j]) / Ts_;
       if (std::abs(rate) > settings_.max_reading_rate_rad_s) {
         sensorFault(j, t, "reading changes implausibly fast (" + deg(rate) + " deg/s)", events);
       }
       same_count_[j] = y == previous_reading_rad_[j] ? same_count_[j] + 1 : 0;
-      if (same_count_[j] == 0) planned_at_repeat_rad_[j] = in.planned_rad[j];
-      // A quantised reading repeats by itself while the joint moves less
-      // than a step: the reading is judged frozen only when it repeats
-      // frozen_samples times while the planned trajectory moved by more than
-      // four sensor steps (any motion, for a sensor without quantisation):
-      // two steps of the joint's own motion plus as much again for the
-      // joint lagging its plan (0.084 deg steps, the default leg at rest
-      // accelerating into 0.2 Hz: 0.24 deg planned over 50 ms, 0.08 deg moved).
-      const double planned_motion_rad = std::abs(in.planned_rad[j] - planned_at_repeat_rad_[j]);
+      if (same_count_[j] == 0) repeat_start_sample_[j] = sample_;
       // Before a stop only: once stopped the leg no longer follows the plan.
-      if (!stopped_ && same_count_[j] >= settings_.frozen_samples &&
-          planned_motion_rad > 4.0 * device_.sensor_resolution_rad) {
+      if (!stopped_ && same_count_[j] >= settings_.frozen_samples && planMovedUnderRepeat(j)) {
         sensorFault(j, t, "reading frozen", events);
       }
       speed_rad_s_[j] += speed_gain_ * (rate - speed_rad_s_[j]);
@@ -153,8 +148,12 @@ void SafetySupervisor::detect(const SupervisorInput& in, std::vector<RunEvent>& 
   // Valves against the supervisor's own valve model.
   for (int slot = 0; slot < 4; ++slot) {
     // Distance outside the band the accepted valve responses span.
-    const double low = std::min({model_Pa_[slot], fast_model_Pa_[slot], slow_model_Pa_[slot]});
-    const double high = std::max({model_Pa_[slot], fast_model_Pa_[slot], slow_model_Pa_[slot]});
+    // A lower cap only lowers a first-order response, so the low edge comes
+    // from the models capped at the low supply, the high from the full one.
+    const ValveModels& lo = low_supply_models_;
+    const ValveModels& hi = full_supply_models_;
+    const double low = std::min({lo.nominal_Pa[slot], lo.fast_Pa[slot], lo.slow_Pa[slot]});
+    const double high = std::max({hi.nominal_Pa[slot], hi.fast_Pa[slot], hi.slow_Pa[slot]});
     const double P = in.pressure_Pa[slot];
     const double error = P < low ? low - P : (P > high ? P - high : 0.0);
     mismatch_count_[slot] = error > settings_.valve_pressure_error_Pa ? mismatch_count_[slot] + 1 : 0;
@@ -176,14 +175,18 @@ std::array<double, 4> SafetySupervisor::boostedCommands(const std::array<double,
   // (1 + k), until c meets the valve's range. The loop through the dead
   // time d, tau s + 1 + k exp(-s d) = 0, has no root on the imaginary axis
   // for k <= 1 (|tau j w + 1| > 1 >= k for w > 0), so it is stable for any
-  // dead time and any slower valve. A failed muscle gets its target (its
-  // valve does not act on it anyway).
+  // dead time and any slower valve. P_t is the target as the measured
+  // supply allows it, min(P_target, P_supply), the pressure the safe state
+  // is judged against: under a falling supply the muscle then follows the
+  // supply down with tau / (1 + k) instead of tau. A failed muscle gets its
+  // target (its valve does not act on it anyway).
   std::array<double, 4> command = target_Pa;
   for (int slot = 0; slot < 4; ++slot) {
     if (valve_failed_[slot]) continue;
     const ValveParameters& v = device_.actuators[jointOf(slot)].valve;
-    const double lead = settings_.stop_boost * (target_Pa[slot] - in.pressure_Pa[slot]);
-    command[slot] = std::clamp(target_Pa[slot] + lead, v.min_pressure_Pa, v.max_pressure_Pa);
+    const double reachable = std::clamp(target_Pa[slot], v.min_pressure_Pa, std::min(v.max_pressure_Pa, in.supply_Pa));
+    const double lead = settings_.stop_boost * (reachable - in.pressure_Pa[slot]);
+    command[slot] = std::clamp(reachable + lead, v.min_pressure_Pa, v.max_pressure_Pa);
   }
   return command;
 }
@@ -192,13 +195,41 @@ std::array<double, 4> SafetySupervisor::boostedCommands(const std::array<double,
 // over the accepted dead time and the sample): on which side of `pressure`
 // they all lie more than valve_setpoint_step away (+1 above, -1 below, 0
 // neither).
-int SafetySupervisor::setpointSide(int slot, double pressure_Pa) const {
-  double lowest = told_history_.front()[slot];
-  double highest = lowest;
-  for (const std::array<double, 4>& told : told_history_) {
-    lowest = std::min(lowest, told[slot]);
-    highest = std::max(highest, told[slot]);
+double SafetySupervisor::plannedAt(Joint j, long sample) const {
+  const long size = static_cast<long>(planned_history_.size());
+  const long i = std::clamp(sample, std::max(0L, sample_ - size + 1), sample_);
+  return planned_history_[static_cast<std::size_t>(i % size)][j];
+}
+
+bool SafetySupervisor::planMovedUnderRepeat(Joint j) const {
+  // A quantised reading repeats by itself while the joint moves less than a
+  // step, and a healthy joint lags its plan: at a turning point the plan
+  // has turned while the joint still runs on. So the reading is judged
+  // frozen only when, for every lag l from 0 to frozen_lag, the plan
+  // shifted by l moved by more than four sensor steps over the repeat
+  // (any motion, for a sensor without quantisation):
+  //   min over l of |plan(k - l) - plan(k0 - l)| > 4 q,
+  // k0 the repeat's first sample. Four steps: two of the joint's own motion
+  // plus as much again for its error (0.084 deg steps, the default leg at
+  // rest accelerating into 0.2 Hz: 0.24 deg planned over 50 ms, 0.08 deg
+  // moved).
+  const long lag_samples = std::lround(settings_.frozen_lag_s / Ts_);
+  double least_rad = std::numeric_limits<double>::infinity();
+  for (long l = 0; l <= lag_samples; ++l) {
+    least_rad = std::min(least_rad, std::abs(plannedAt(j, sample_ - l) - plannedAt(j, repeat_start_sample_[j] - l)));
   }
+  return least_rad > 4.0 * device_.sensor_resolution_rad;
+}
+
+int SafetySupervisor::setpointSide(int slot, double pressure_Pa) const {
+  // Above: judged on the set-points as the weakest accepted regulator
+  // delivers them (capped at the supply less its margin); below: as the
+  // strongest does (capped at the supply). A pressure stalled under the
+  // supply by less than the margin is not "away" from a set-point above it.
+  double lowest = told_low_history_.front()[slot];
+  double highest = told_history_.front()[slot];
+  for (const std::array<double, 4>& told : told_low_history_) lowest = std::min(lowest, told[slot]);
+  for (const std::array<double, 4>& told : told_history_) highest = std::max(highest, told[slot]);
   const double step = settings_.valve_setpoint_step_Pa;
   return lowest > pressure_Pa + step ? 1 : (highest < pressure_Pa - step ? -1 : 0);
 }
@@ -295,8 +326,12 @@ std::array<double, 4> SafetySupervisor::stopSetpoints(const SupervisorInput& in)
 }
 
 SupervisorOutput SafetySupervisor::step(const SupervisorInput& in, std::vector<RunEvent>& events) {
+  if (!first_) ++sample_;
+  planned_history_[static_cast<std::size_t>(sample_ % static_cast<long>(planned_history_.size()))] = in.planned_rad;
   if (first_) {
-    model_Pa_ = fast_model_Pa_ = slow_model_Pa_ = in.pressure_Pa;
+    for (ValveModels* m : {&full_supply_models_, &low_supply_models_}) {
+      m->nominal_Pa = m->fast_Pa = m->slow_Pa = in.pressure_Pa;
+    }
     for (std::array<double, 4>& told : slow_delay_) told = in.valve_setpoint_Pa;
   }
   const bool was_stopped = stopped_;
@@ -342,6 +377,9 @@ SupervisorOutput SafetySupervisor::step(const SupervisorInput& in, std::vector<R
   for (int slot = 0; slot < 4; ++slot) {
     const ValveParameters& v = device_.actuators[jointOf(slot)].valve;
     told_history_[told_next_][slot] = std::clamp(told[slot], v.min_pressure_Pa, std::min(v.max_pressure_Pa, in.supply_Pa));
+    told_low_history_[told_next_][slot] =
+        std::clamp(told[slot], v.min_pressure_Pa,
+                   std::max(v.min_pressure_Pa, std::min(v.max_pressure_Pa, in.supply_Pa - settings_.valve_supply_margin_Pa)));
   }
   told_next_ = (told_next_ + 1) % told_history_.size();
   told_count_ = std::min(told_count_ + 1, told_history_.size());
@@ -352,17 +390,24 @@ SupervisorOutput SafetySupervisor::step(const SupervisorInput& in, std::vector<R
     slow_delay_[slow_delay_next_] = told;
     slow_delay_next_ = (slow_delay_next_ + 1) % slow_delay_.size();
   }
+  advanceValveModels(full_supply_models_, told, told_earlier, in.supply_Pa);
+  advanceValveModels(low_supply_models_, told, told_earlier, in.supply_Pa - settings_.valve_supply_margin_Pa);
+  return out;
+}
+
+void SafetySupervisor::advanceValveModels(ValveModels& models, const std::array<double, 4>& told,
+                                          const std::array<double, 4>& told_earlier, double output_cap_Pa) const {
   const double spread = settings_.valve_response_spread;
   for (int slot = 0; slot < 4; ++slot) {
     const ValveParameters& v = device_.actuators[jointOf(slot)].valve;
-    const double target = std::clamp(told[slot], v.min_pressure_Pa, v.max_pressure_Pa);
-    const double late_target = std::clamp(told_earlier[slot], v.min_pressure_Pa, v.max_pressure_Pa);
-    model_Pa_[slot] = target + (model_Pa_[slot] - target) * std::exp(-Ts_ / v.time_constant_s);
-    fast_model_Pa_[slot] = target + (fast_model_Pa_[slot] - target) * std::exp(-Ts_ * spread / v.time_constant_s);
-    slow_model_Pa_[slot] =
-        late_target + (slow_model_Pa_[slot] - late_target) * std::exp(-Ts_ / (spread * v.time_constant_s));
+    const double cap = std::max(v.min_pressure_Pa, std::min(v.max_pressure_Pa, output_cap_Pa));
+    const double target = std::clamp(told[slot], v.min_pressure_Pa, cap);
+    const double late_target = std::clamp(told_earlier[slot], v.min_pressure_Pa, cap);
+    models.nominal_Pa[slot] = target + (models.nominal_Pa[slot] - target) * std::exp(-Ts_ / v.time_constant_s);
+    models.fast_Pa[slot] = target + (models.fast_Pa[slot] - target) * std::exp(-Ts_ * spread / v.time_constant_s);
+    models.slow_Pa[slot] =
+        late_target + (models.slow_Pa[slot] - late_target) * std::exp(-Ts_ / (spread * v.time_constant_s));
   }
-  return out;
 }
 
 }  // namespace rehab

@@ -53,8 +53,10 @@ struct SupervisorOutput {
 //   torque      |T| above max_torque, cuff force |T| / lever above
 //               max_cuff_force, T the device torque estimate (below)
 //   sensor      reading outside limit +- span margin; |dy/dt| above
-//               max_reading_rate; the same reading frozen_samples times; a
-//               reading missing missing_samples times in a row
+//               max_reading_rate; the same reading frozen_samples times
+//               while the plan, at every lag up to frozen_lag, moved by more
+//               than four sensor steps; a reading missing missing_samples
+//               times in a row
 //   valve, model-free: while every set-point its valve may be acting on
 //               (told over the accepted dead time, valve_response_spread x
 //               the nominal one, and the last sample) lies more than
@@ -62,10 +64,15 @@ struct SupervisorOutput {
 //               pressure moving away from them by more than
 //               valve_pressure_band in one sample (a stuck valve), or staying
 //               within that band for valve_still_time (a dead valve)
-//   valve       |P - P_model| above valve_pressure_error for longer than
-//               valve_time, P_model the supervisor's own first-order valve
+//   valve       P further than valve_pressure_error outside the band of its
+//               accepted models for longer than valve_time, each the
+//               supervisor's own first-order valve
 //               P_model(k+1) = P_t + (P_model(k) - P_t) exp(-Ts / tau),
-//               P_t = clamp(P_set, P_min, P_max)
+//               P_t = clamp(P_set, P_min, min(P_max, P_cap)), tau and the dead
+//               time over valve_response_spread, and P_cap from the supply
+//               P_s less valve_supply_margin (the band's low edge) to P_s
+//               (its high edge): a regulator that needs supply above its
+//               output stalls below P_s
 //   supply      supply pressure below supply_low
 //   controller  controller_overrun: no fresh command for overrun_samples samples
 // Once its stop reaches the valves (after their dead time) it reports the
@@ -107,6 +114,8 @@ class SafetySupervisor {
   void raise(double t, const std::string& source, const std::string& detail, std::vector<RunEvent>& events);
   std::array<double, 4> stopSetpoints(const SupervisorInput& in);
   bool valveStill(int slot, const SupervisorInput& in);
+  double plannedAt(Joint j, long sample) const;  // the oldest kept before the ring, the first before the run
+  bool planMovedUnderRepeat(Joint j) const;
   bool valveMovingAway(int slot, const SupervisorInput& in) const;
   int setpointSide(int slot, double pressure_Pa) const;
   // The commands that bring the muscles to the stop's target pressures
@@ -122,15 +131,26 @@ class SafetySupervisor {
   PerJoint<double> previous_reading_rad_{0.0, 0.0};
   PerJoint<double> speed_rad_s_{0.0, 0.0};
   PerJoint<int> same_count_{0, 0};
-  PerJoint<double> planned_at_repeat_rad_{0.0, 0.0};  // the planned angle when the reading began to repeat
+  long sample_ = 0;                                  // samples since the first reading
+  PerJoint<long> repeat_start_sample_{0, 0};         // the sample the reading began to repeat at
+  std::vector<PerJoint<double>> planned_history_;    // the plan, a ring (plannedAt)
   PerJoint<int> missing_count_{0, 0};
   PerJoint<bool> sensor_failed_{false, false};  // a detection of the joint's angle sensor
   int stale_count_ = 0;
   // The supervisor's valve models, driven by what the valves are told: the
   // nominal valve, the fastest and the slowest it accepts (valve_response_spread).
-  std::array<double, 4> model_Pa_{};
-  std::array<double, 4> fast_model_Pa_{};
-  std::array<double, 4> slow_model_Pa_{};
+  struct ValveModels {
+    std::array<double, 4> nominal_Pa{};
+    std::array<double, 4> fast_Pa{};
+    std::array<double, 4> slow_Pa{};
+  };
+  // Each set twice: with the told set-points capped at the highest output the
+  // supply allows (the supply itself) and at the lowest (the supply less
+  // valve_supply_margin). The band they span is the accepted one.
+  ValveModels full_supply_models_;
+  ValveModels low_supply_models_;
+  void advanceValveModels(ValveModels& models, const std::array<double, 4>& told,
+                          const std::array<double, 4>& told_earlier, double output_cap_Pa) const;
   std::vector<std::array<double, 4>> slow_delay_;  // the slowest valve's extra dead time, a ring
   std::size_t slow_delay_next_ = 0;
   std::array<int, 4> mismatch_count_{};
@@ -142,7 +162,8 @@ class SafetySupervisor {
   std::array<double, 4> still_anchor_Pa_{};
   std::array<int, 4> still_side_{};
   std::array<int, 4> still_count_{};
-  std::vector<std::array<double, 4>> told_history_;
+  std::vector<std::array<double, 4>> told_history_;      // capped at the supply
+  std::vector<std::array<double, 4>> told_low_history_;  // capped at the supply less valve_supply_margin
   std::size_t told_next_ = 0;
   std::size_t told_count_ = 0;
   std::array<double, 4> previous_pressure_Pa_{};

@@ -124,6 +124,62 @@ TEST(SafetySupervisor, AQuantisedReadingOfASlowJointIsNotFrozen) {
   EXPECT_EQ(detected_at, 100 + SafetySettings{}.frozen_samples - 1);
 }
 
+// A quantised joint that turns after its plan has turned, as the worn leg
+// under plant.realism = lab at 0.5 Hz does: 35 ms behind its plan, and held
+// 50 ms at its turn by friction. Its reading repeats while the plan moves
+// back by more than four steps: not a frozen sensor, since the plan 35 ms
+// earlier hardly moved; with no lag allowed (frozen_lag = 0) it is taken
+// for one. A reading that stays frozen past the turn is still found.
+struct TurningJoint {
+  static constexpr int kPlanTurn = 30, kLag = 7, kDwell = 10;
+  double q = units::deg(0.084);
+  static double plan_rad(int k) { return units::deg(14.0 - 80.0 * std::pow((k - kPlanTurn) * kTs, 2.0)); }
+  static double true_rad(int k) {
+    const int turn = kPlanTurn + kLag;
+    if (k < turn) return plan_rad(k - kLag);
+    if (k < turn + kDwell) return plan_rad(kPlanTurn);
+    return plan_rad(k - kLag - kDwell);
+  }
+  double reading_rad(int k) const { return q * std::round(true_rad(k) / q); }
+};
+
+int frozenDetectionSample(double frozen_lag_s, int frozen_from) {
+  SupervisedDevice d = device();
+  d.sensor_resolution_rad = units::deg(0.084);
+  SafetySettings settings;
+  settings.frozen_lag_s = frozen_lag_s;
+  SafetySupervisor s(settings, d, kTs);
+  Healthy h(d);
+  const TurningJoint joint;
+  std::vector<RunEvent> events;
+  for (int k = 0; k < 120; ++k) {
+    h.advance(k, d);
+    h.in.planned_rad.hip = TurningJoint::plan_rad(k);
+    h.in.reading_rad.hip = joint.reading_rad(std::min(k, frozen_from));
+    s.step(h.in, events);
+    for (const RunEvent& e : events) {
+      if (e.kind == EventKind::Detection && e.detail == "reading frozen") return k;
+    }
+  }
+  return -1;
+}
+
+TEST(SafetySupervisor, AJointTurningAfterItsPlanIsNotAFrozenSensor) {
+  const SafetySettings defaults;
+  EXPECT_EQ(frozenDetectionSample(defaults.frozen_lag_s, 1000), -1);
+  const int without_lag = frozenDetectionSample(0.0, 1000);
+  EXPECT_GE(without_lag, 0);
+  // Frozen at the turn and for good: found, at most frozen_lag after the
+  // plan has moved four steps from where it was when the reading froze.
+  const int found = frozenDetectionSample(defaults.frozen_lag_s, TurningJoint::kPlanTurn + TurningJoint::kLag);
+  const long lag_samples = std::lround(defaults.frozen_lag_s / kTs);
+  EXPECT_GE(found, without_lag);
+  EXPECT_LE(found, without_lag + lag_samples + defaults.frozen_samples);
+  std::cout << "turning joint: taken for frozen at sample " << without_lag << " without the lag; frozen for good at "
+            << TurningJoint::kPlanTurn + TurningJoint::kLag << ", found at " << found << " (lag " << lag_samples
+            << " samples)\n";
+}
+
 // A healthy valve that is slower than the datasheet (the lab regulator: 2.4
 // times the time constant, one more sample of dead time) under a command
 // stepping by 200 kPa every 0.25 s follows within the accepted spread; the
@@ -431,6 +487,40 @@ TEST(SafetySupervisor, AHealthySlowLabValveNeverLooksStuckOrDead) {
     EXPECT_EQ(labValveDetections(SafetySettings{}.valve_still_time_s, offset_Pa), 0) << offset_Pa;
   }
   EXPECT_GT(labValveDetections(0.005, 20.0e3), 0);  // a still time of one sample is too short
+}
+
+// A healthy lab regulator told more than it can deliver: with a 600 kPa
+// supply it sets at most 500 kPa (the supply less its 0.1 MPa margin), so
+// its pressure stalls there under set-points stepping between 300 and
+// 650 kPa. Neither the model band nor the model-free checks call it failed
+// (valve_supply_margin); a supervisor that takes the supply as the highest
+// output (margin 0) does.
+ValveVerdict stalledLabValve(double supply_margin_Pa) {
+  ValveRealism lab;
+  lab.dead_time_s = 0.020;
+  lab.fill_time_constant_s = 0.080;
+  lab.exhaust_time_constant_s = 0.120;
+  const ValveParameters nominal = defaultExoskeleton().actuators.knee.valve;
+  ValveRegulator regulator(lab, nominal, 0.0, 500.0e3);
+  std::vector<double> targets;
+  const auto lab_valve = [&](int, double P, double set) {
+    targets.push_back(regulator.target_Pa(set));
+    const double acting = targets.size() > 4 ? targets[targets.size() - 5] : targets.front();
+    const double tau = valveTimeConstant_s(nominal, lab, acting, P);
+    return acting + (P - acting) * std::exp(-kTs / tau);
+  };
+  const auto told = [](int k) { return (k / 100) % 2 == 0 ? 300.0e3 : 650.0e3; };
+  SafetySettings settings;
+  settings.valve_supply_margin_Pa = supply_margin_Pa;
+  return judgeKneeAnteriorValve(settings, 2000, told, lab_valve);
+}
+
+TEST(SafetySupervisor, AValveStalledBelowItsSupplyIsNotFailed) {
+  EXPECT_EQ(stalledLabValve(SafetySettings{}.valve_supply_margin_Pa).sample, -1)
+      << stalledLabValve(SafetySettings{}.valve_supply_margin_Pa).detail;
+  const ValveVerdict unaware = stalledLabValve(0.0);
+  EXPECT_GE(unaware.sample, 100);
+  std::cout << "margin 0: \"" << unaware.detail << "\" at sample " << unaware.sample << "\n";
 }
 
 // The stop's command leads its target: c = P_t + k (P_t - P), clamped to
