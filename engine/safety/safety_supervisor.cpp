@@ -110,7 +110,7 @@ void SafetySupervisor::detect(const SupervisorInput& in, std::vector<RunEvent>& 
     }
     previous_reading_rad_[j] = y;
     const double v = speed_rad_s_[j];
-    const double ahead = y + v * settings_.lookahead_s;
+    const double ahead = y + v * settings_.lookahead_s + in.planned_bend_ahead_rad[j];
     if (ahead < limit.min_rad || ahead > limit.max_rad) {
       raise(t, joint, "range: " + deg(y) + " deg at " + deg(v) + " deg/s leaves " + deg(limit.min_rad) + " .. " +
                           deg(limit.max_rad) + " deg",

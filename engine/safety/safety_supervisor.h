@@ -31,6 +31,9 @@ struct SupervisorInput {
   double time_s = 0.0;
   PerJoint<double> reading_rad{0.0, 0.0};        // the angle sensors' readings
   PerJoint<double> planned_rad{0.0, 0.0};        // the session's planned trajectory (the reference), not the controller's state
+  // The plan's own motion over the range check's look-ahead L beyond its
+  // straight line: plan(t + L) - plan(t) - L plan'(t) (0: a straight plan).
+  PerJoint<double> planned_bend_ahead_rad{0.0, 0.0};
   PerJoint<bool> reading_missing{false, false};  // no reading arrived this sample
   std::array<double, 4> pressure_Pa{};           // pressure sensors at the four muscles
   std::array<double, 4> valve_setpoint_Pa{};     // what the valves are told over the next sample (if it does not stop them)
@@ -49,7 +52,10 @@ struct SupervisorOutput {
 // the IEC 60204-1 categories in engine/model/safety.h).
 //
 // Detectors (thresholds in SafetySettings, reasons in dsl/KEYS.md):
-//   range       angle + speed x lookahead outside the joint's limit
+//   range       y + v L + b outside the joint's limit, L = lookahead, b the
+//               plan's own bend over L (SupervisorInput::planned_bend_ahead):
+//               a joint that follows its plan turns where the plan turns,
+//               so only its speed is extrapolated on a straight line
 //   speed       |speed| above max_speed
 //   torque      |T| above max_torque, cuff force |T| / lever above
 //               max_cuff_force, T the device torque estimate (below; under

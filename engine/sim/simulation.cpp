@@ -406,7 +406,10 @@ class ClosedLoop {
     in.time_s = t;
     for (Joint j : kJoints) {
       in.reading_rad[j] = measured[j].angle_rad;
-      in.planned_rad[j] = reference_.at(j, t).angle_rad;
+      const ReferencePoint now = reference_.at(j, t);
+      const double L = scenario_.safety.lookahead_s;
+      in.planned_rad[j] = now.angle_rad;
+      in.planned_bend_ahead_rad[j] = reference_.at(j, t + L).angle_rad - now.angle_rad - L * now.velocity_rad_s;
       in.reading_missing[j] = measured[j].missing;
     }
     in.pressure_Pa = state.pressure_Pa;

@@ -236,6 +236,60 @@ TEST(SafetySupervisor, RangeIsCheckedAheadOfTheJoint) {
   EXPECT_EQ(events.front().source, "hip");
 }
 
+// A joint that follows a plan turning just inside its limit: the hip runs
+// at 250 deg/s into a turn at 22 deg (plan and joint a parabola,
+// 2500 deg/s^2 of braking, the limit at 25 deg). On a straight line at its
+// speed, 50 ms ahead, it would pass 25 deg; with the plan's own bend over
+// those 50 ms it turns 3 deg inside and is not stopped. The same joint with
+// a straight plan (no bend), or running on at its speed while the plan
+// turns, is stopped before its limit.
+struct TurningHip {
+  static constexpr double kTurn_deg = 22.0, kBrake_deg_s2 = 2500.0, kSpeed_deg_s = 250.0;
+  static double plan_deg(double t) {
+    const double t_turn = kSpeed_deg_s / kBrake_deg_s2;  // 0.1 s
+    const double t0 = t - t_turn;
+    return kTurn_deg - 0.5 * kBrake_deg_s2 * t0 * t0;
+  }
+};
+
+double detectedRangeAt_deg(bool bend_known, bool joint_follows) {
+  const SupervisedDevice d = device();
+  SafetySettings settings;
+  settings.max_cuff_force_N = 0.0;
+  SafetySupervisor s(settings, d, kTs);
+  Healthy h(d);
+  std::vector<RunEvent> events;
+  const double L = settings.lookahead_s;
+  double y_deg = TurningHip::plan_deg(0.0);
+  for (int k = 0; k < 36; ++k) {  // to 80 ms past the turn, the plan back at 14 deg
+    const double t = k * kTs;
+    h.advance(k, d);
+    const double v_plan = (TurningHip::plan_deg(t + 1e-6) - TurningHip::plan_deg(t - 1e-6)) / 2e-6;
+    if (k > 0) y_deg = joint_follows ? TurningHip::plan_deg(t) : y_deg + TurningHip::kSpeed_deg_s * kTs;
+    h.in.reading_rad.hip = units::deg(y_deg);
+    h.in.planned_rad.hip = units::deg(TurningHip::plan_deg(t));
+    h.in.planned_bend_ahead_rad.hip =
+        bend_known ? units::deg(TurningHip::plan_deg(t + L) - TurningHip::plan_deg(t) - L * v_plan) : 0.0;
+    s.step(h.in, events);
+    for (const RunEvent& e : events) {
+      if (e.kind == EventKind::Detection && e.source == "hip") return y_deg;
+    }
+  }
+  return -1.0;
+}
+
+TEST(SafetySupervisor, TheRangeLookAheadTurnsWithThePlan) {
+  EXPECT_EQ(detectedRangeAt_deg(true, true), -1.0);
+  const double straight = detectedRangeAt_deg(false, true);
+  EXPECT_GT(straight, 0.0);
+  EXPECT_LT(straight, TurningHip::kTurn_deg);
+  const double runs_on = detectedRangeAt_deg(true, false);
+  EXPECT_GT(runs_on, 0.0);
+  EXPECT_LT(runs_on, 25.0);
+  std::cout << "turning hip: stopped at " << straight << " deg on a straight look-ahead, not with the plan's bend; "
+            << "running on past the plan's turn, stopped at " << runs_on << " deg\n";
+}
+
 TEST(SafetySupervisor, StuckValveIsDetectedAndItsAntagonistMatchesIt) {
   const SupervisedDevice d = device();
   SafetySettings settings;
