@@ -1,33 +1,25 @@
 #include "engine/control/bsmc_controller.h"
 
 #include "engine/control/control_input_checks.h"
-#include "engine/control/dead_time_predictor.h"
 #include "engine/control/switching.h"
 
 namespace rehab {
 
 BsmcController::BsmcController(ZetaEstimator zeta, const ControllerGains& gains,
                              ValveCompensation compensation)
-    : gains_(gains), compensator_(compensation, zeta, gains.zeta_cutoff_Hz), zeta_hat_(zeta, gains.zeta_cutoff_Hz) {
+    : gains_(gains), plant_(zeta, gains, compensation) {
   checkGains(gains_);
 }
 
 void BsmcController::reset() {
-  zeta_hat_.reset();
-  compensator_.reset();
+  plant_.reset();
   first_sample_ = true;
   previous_y2_star_rad_s2_ = 0.0;
 }
 
 double BsmcController::command_Pa(const ControlInput& measured) {
-  const double lambda_hat = checkedLambdaHat(measured, gains_.input_gain_scale);
-  // zeta_hat from the measured signals (the tde estimate needs a(k-1) and the
-  // acting command); the law below sees the measured state and it, or with
-  // the predictor both one dead time ahead (ValveCompensator).
-  const double zeta_hat_measured = zeta_hat_.estimate_rad_s2(measured, lambda_hat);
-  const LawView view = compensator_.view(measured, zeta_hat_measured, zeta_hat_.valve());
+  const LawView view = plant_.view(measured);
   const ControlInput& in = view.input;
-  const double zeta_hat = view.zeta_hat_rad_s2;
   const ControllerGains& g = gains_;
   const double Ts = in.sample_time_s;
   const double r0 = in.reference_now.angle_rad;         // y*(k)
@@ -56,11 +48,7 @@ double BsmcController::command_Pa(const ControlInput& measured) {
       -(g.rho * switching(sigma, g.phi) + g.alpha * e1 + g.beta * e) / (1.0 + g.gamma);
 
   // Plant y2 = zeta + lambda u: the command that yields y2 = y2* + e2_desired.
-  const double command = saturate((y2_star + e2_desired - zeta_hat) / lambda_hat,
-                                  in.command_min_Pa, in.command_max_Pa);
-
-  zeta_hat_.applied(command);
-  compensator_.applied(command);
+  const double command = plant_.command_Pa(y2_star + e2_desired, view);
   previous_y2_star_rad_s2_ = y2_star;
   first_sample_ = false;
   return command;

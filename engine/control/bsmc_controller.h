@@ -1,7 +1,6 @@
 #pragma once
+#include "engine/control/estimated_plant.h"
 #include "engine/control/joint_controller.h"
-#include "engine/control/dead_time_predictor.h"
-#include "engine/control/zeta_estimator.h"
 
 namespace rehab {
 
@@ -30,8 +29,7 @@ class BsmcController final : public JointController {
 
  private:
   ControllerGains gains_;
-  ValveCompensator compensator_;
-  ZetaHat zeta_hat_;
+  EstimatedPlant plant_;
   bool first_sample_ = true;
   double previous_y2_star_rad_s2_ = 0.0;  // y2*(k-1)
 };

@@ -1,7 +1,6 @@
 #pragma once
+#include "engine/control/estimated_plant.h"
 #include "engine/control/joint_controller.h"
-#include "engine/control/dead_time_predictor.h"
-#include "engine/control/zeta_estimator.h"
 
 namespace rehab {
 
@@ -23,8 +22,7 @@ class SmcController final : public JointController {
 
  private:
   ControllerGains gains_;
-  ValveCompensator compensator_;
-  ZetaHat zeta_hat_;
+  EstimatedPlant plant_;
 };
 
 }  // namespace rehab

@@ -1,0 +1,39 @@
+#pragma once
+#include "engine/control/dead_time_predictor.h"
+#include "engine/control/joint_controller.h"
+#include "engine/control/zeta_estimator.h"
+#include "engine/model/controller_config.h"
+
+namespace rehab {
+
+// What BSMC and SMC both stand on (SPEC section 9): the plant seen by the
+// controller, y2(k) = zeta(k) + lambda u(k), with
+//   lambda_hat = input_gain_scale x the nominal input gain / the joint's
+//                diagonal inertia (checkedLambdaHat),
+//   zeta_hat     the law's estimate of zeta (ZetaHat: tde, model, none),
+//   the valve compensation (ValveCompensator: none, predictor),
+// fed the same measured signals and told the same command. A law reads the
+// state and zeta_hat it acts on (view), asks for an acceleration a_des, and
+// gets u(k) = sat[(a_des - zeta_hat) / lambda_hat] (command_Pa), which both
+// estimators then record.
+class EstimatedPlant {
+ public:
+  EstimatedPlant(ZetaEstimator zeta, const ControllerGains& gains, ValveCompensation compensation);
+
+  // This sample's lambda_hat and zeta_hat from the measured signals, and the
+  // state and zeta_hat the law acts on: the measured ones, or with the
+  // predictor both one dead time ahead.
+  LawView view(const ControlInput& measured);
+  // u(k) for the acceleration the law asks for at this sample's view; the
+  // saturated command is recorded as u(k).
+  double command_Pa(double desired_acceleration_rad_s2, const LawView& view);
+  void reset();
+
+ private:
+  double input_gain_scale_;
+  double lambda_hat_ = 0.0;  // this sample's, set by view
+  ValveCompensator compensator_;
+  ZetaHat zeta_hat_;
+};
+
+}  // namespace rehab
