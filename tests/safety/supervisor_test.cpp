@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -489,6 +490,34 @@ TEST(SafetySupervisor, AStuckValveIsFoundMovingAway) {
   EXPECT_GT(found.sample, 100);
 }
 
+// The knee's lab regulator (engine/realism/valve_regulator.h) behind its
+// supply limit, as judgeKneeAnteriorValve's valve: each set-point becomes
+// the regulator's target, which acts after the dead time (4 samples at
+// 20 ms) and is approached with the fill or exhaust time constant.
+struct LabKneeValve {
+  ValveRealism lab;
+  ValveParameters nominal = defaultExoskeleton().actuators.knee.valve;
+  ValveRegulator regulator;
+  std::vector<double> targets;
+  LabKneeValve(const ValveRealism& realism, double offset_Pa, double supply_limit_Pa)
+      : lab(realism), regulator(realism, nominal, offset_Pa, supply_limit_Pa) {}
+  double operator()(int, double P, double setpoint_Pa) {
+    targets.push_back(regulator.target_Pa(setpoint_Pa));
+    const double acting = targets.size() > 4 ? targets[targets.size() - 5] : targets.front();
+    const double tau = valveTimeConstant_s(nominal, lab, acting, P);
+    return acting + (P - acting) * std::exp(-kTs / tau);
+  }
+};
+
+// The lab regulator's response: dead time 20 ms, fill 80 / exhaust 120 ms.
+ValveRealism labRegulatorResponse() {
+  ValveRealism lab;
+  lab.dead_time_s = 0.020;
+  lab.fill_time_constant_s = 0.080;
+  lab.exhaust_time_constant_s = 0.120;
+  return lab;
+}
+
 // A healthy lab regulator (engine/realism: DAC step, +-20 kPa offset,
 // hysteresis, sensitivity, fill 80 / exhaust 120 ms, dead time 20 ms, twice
 // the nominal one the supervisor is told) never looks stuck or dead to the
@@ -496,15 +525,11 @@ TEST(SafetySupervisor, AStuckValveIsFoundMovingAway) {
 // its 500 kPa supply limit, which the supervisor does not know of); with a
 // still time of one sample instead of 25 ms it would.
 int labValveDetections(double still_time_s, double offset_Pa) {
-  ValveRealism lab;
+  ValveRealism lab = labRegulatorResponse();
   lab.resolution_Pa = 500.0e3 / 4096.0;
-  lab.dead_time_s = 0.020;
-  lab.fill_time_constant_s = 0.080;
-  lab.exhaust_time_constant_s = 0.120;
   lab.hysteresis_Pa = 2.5e3;
   lab.sensitivity_Pa = 1.0e3;
-  const ValveParameters nominal = defaultExoskeleton().actuators.knee.valve;
-  ValveRegulator regulator(lab, nominal, offset_Pa, 500.0e3);
+  LabKneeValve lab_valve(lab, offset_Pa, 500.0e3);
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> level(0.0, 480.0e3);
   std::uniform_int_distribution<int> hold(1, 60);
@@ -516,13 +541,6 @@ int labValveDetections(double still_time_s, double offset_Pa) {
     const bool ramp = n % 2 == 0;
     for (int i = 1; i <= n; ++i) sequence.push_back(ramp ? from + (to - from) * i / n : to);
   }
-  std::vector<double> targets;
-  const auto lab_valve = [&](int, double P, double set) {
-    targets.push_back(regulator.target_Pa(set));
-    const double acting = targets.size() > 4 ? targets[targets.size() - 5] : targets.front();
-    const double tau = valveTimeConstant_s(nominal, lab, acting, P);
-    return acting + (P - acting) * std::exp(-kTs / tau);
-  };
   SafetySettings settings;
   settings.valve_pressure_error_Pa = 1.0e9;  // the model-free checks alone
   settings.valve_still_time_s = still_time_s;
@@ -530,7 +548,7 @@ int labValveDetections(double still_time_s, double offset_Pa) {
   // One supervisor per 2000 samples: a detection latches nothing else.
   for (int part = 0; part < 10; ++part) {
     const ValveVerdict v = judgeKneeAnteriorValve(
-        settings, 2000, [&](int k) { return sequence[static_cast<std::size_t>(part * 2000 + k)]; }, lab_valve);
+        settings, 2000, [&](int k) { return sequence[static_cast<std::size_t>(part * 2000 + k)]; }, std::ref(lab_valve));
     detections += v.sample >= 0 ? 1 : 0;
   }
   return detections;
@@ -550,23 +568,11 @@ TEST(SafetySupervisor, AHealthySlowLabValveNeverLooksStuckOrDead) {
 // (valve_supply_margin); a supervisor that takes the supply as the highest
 // output (margin 0) does.
 ValveVerdict stalledLabValve(double supply_margin_Pa) {
-  ValveRealism lab;
-  lab.dead_time_s = 0.020;
-  lab.fill_time_constant_s = 0.080;
-  lab.exhaust_time_constant_s = 0.120;
-  const ValveParameters nominal = defaultExoskeleton().actuators.knee.valve;
-  ValveRegulator regulator(lab, nominal, 0.0, 500.0e3);
-  std::vector<double> targets;
-  const auto lab_valve = [&](int, double P, double set) {
-    targets.push_back(regulator.target_Pa(set));
-    const double acting = targets.size() > 4 ? targets[targets.size() - 5] : targets.front();
-    const double tau = valveTimeConstant_s(nominal, lab, acting, P);
-    return acting + (P - acting) * std::exp(-kTs / tau);
-  };
+  LabKneeValve lab_valve(labRegulatorResponse(), 0.0, 500.0e3);
   const auto told = [](int k) { return (k / 100) % 2 == 0 ? 300.0e3 : 650.0e3; };
   SafetySettings settings;
   settings.valve_supply_margin_Pa = supply_margin_Pa;
-  return judgeKneeAnteriorValve(settings, 2000, told, lab_valve);
+  return judgeKneeAnteriorValve(settings, 2000, told, std::ref(lab_valve));
 }
 
 TEST(SafetySupervisor, AValveStalledBelowItsSupplyIsNotFailed) {

@@ -15,27 +15,17 @@
 #include "engine/model/units.h"
 #include "engine/pam/antagonistic_pair.h"
 #include "engine/safety/safety_supervisor.h"
+#include "tests/safety/resting_leg.h"
 
 namespace rehab {
 namespace {
 
-const double kTs = 0.005;
-const double kHip0_rad = units::deg(0.0);
-const double kKnee0_rad = units::deg(-20.0);
+const double kTs = testing::kRestSampleTime_s;
+const double kHip0_rad = testing::kRestHip_rad;
+const double kKnee0_rad = testing::kRestKnee_rad;
+using testing::AtRest;
 
-// The design model: the default exoskeleton, at rest at the start pose with
-// the design rest pressures {260, 200, 210, 200} kPa (its own equilibrium,
-// assumed for the test: the tare needs only that the supervisor is told it).
-SupervisedDevice device() {
-  SupervisedDevice d;
-  d.actuators = defaultExoskeleton().actuators;
-  d.rest_Pa = {260.0e3, 200.0e3, 210.0e3, 200.0e3};
-  d.design_rest_Pa = d.rest_Pa;
-  d.cuff_lever_m = {0.18, 0.18};
-  d.limit_rad = {{units::deg(-20.0), units::deg(25.0)}, {units::deg(-50.0), units::deg(10.0)}};
-  d.valve_dead_time_samples = 2;
-  return d;
-}
+SupervisedDevice device() { return testing::restingDesignDevice(); }
 
 // The hip's valves at their limits (anterior full, posterior exhausted): what
 // a true set much weaker than the design's needs to hold the start pose.
@@ -47,29 +37,6 @@ std::array<double, 4> weakTrueHandover(const SupervisedDevice& d) {
 double hipCuffForce_N(const SupervisedDevice& d, const std::array<double, 4>& P_Pa) {
   return std::abs(pairTorque(d.actuators.hip, kHip0_rad, 0.0, P_Pa[0], P_Pa[1]).torque_Nm) / d.cuff_lever_m.hip;
 }
-
-// The leg at rest at the start pose; the pressures follow their set-points
-// as a first-order valve (the supervisor's own model of it), so only the
-// torque detectors can speak.
-struct AtRest {
-  SupervisorInput in;
-  std::array<double, 4> P;
-  explicit AtRest(const std::array<double, 4>& handover_Pa) : P(handover_Pa) {
-    in.valve_setpoint_Pa = handover_Pa;
-    in.pressure_Pa = P;
-    in.supply_Pa = 600.0e3;
-    in.reading_rad = {kHip0_rad, kKnee0_rad};
-    in.planned_rad = in.reading_rad;
-  }
-  void advance(int k, const SupervisedDevice& d) {
-    in.time_s = k * kTs;
-    in.pressure_Pa = P;
-    for (int i = 0; i < 4; ++i) {
-      const double tau = d.actuators[i < 2 ? Joint::Hip : Joint::Knee].valve.time_constant_s;
-      P[i] = in.valve_setpoint_Pa[i] + (P[i] - in.valve_setpoint_Pa[i]) * std::exp(-kTs / tau);
-    }
-  }
-};
 
 std::vector<RunEvent> runAtRest(const SafetySettings& settings, const SupervisedDevice& d, int samples) {
   SafetySupervisor s(settings, d, kTs);
