@@ -63,4 +63,33 @@ inline const Reference& conditionReference(const Scenario& scenario) {
   return *it->second;
 }
 
+// The one run a scenario text expands to (`file_name` names it in the
+// diagnostics), with `overrides` as --set gives them; a failure when the
+// text has errors or expands to another number of runs.
+inline Scenario singleRun(const std::string& text, const std::string& file_name,
+                          const std::vector<std::string>& overrides = {}) {
+  dsl::LoadOptions options;
+  options.overrides = overrides;
+  const dsl::LoadResult r = dsl::loadScenarioText(text, file_name, ".", options);
+  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
+  if (r.runs.size() != 1u) {
+    ADD_FAILURE() << r.runs.size() << " runs";
+    return {};
+  }
+  return r.runs[0].scenario;
+}
+
+// scenarios/paper.rehab for one gait cycle, the reference and controllers
+// designed on the nominal plant, with `safety_body` in its safety block and
+// `extra` text; `true_muscles`: the set the true plant draws (empty: the
+// nominal plant, on which the designer fits the reference).
+inline std::string nominalDesignPaperCycle(const std::string& safety_body, const std::string& true_muscles,
+                                           const std::string& extra = "") {
+  return "include \"" + std::string(REHABSIM_SOURCE_DIR) +
+         "/scenarios/paper.rehab\"\n"
+         "gait { cycles = 1 }\ndesign { model = nominal }\n"
+         "safety { " + safety_body + " }\n" + extra +
+         (true_muscles.empty() ? "" : "sample 1 seed 1 { exoskeleton.muscles = choice[" + true_muscles + "] }\n");
+}
+
 }  // namespace rehab::testing

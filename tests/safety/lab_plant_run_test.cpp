@@ -25,13 +25,7 @@ Scenario wornLabRun(const std::string& safety) {
       "  plant { realism = lab }\n"
       "  safety { " + safety + " }\n"
       "}\n";
-  const dsl::LoadResult r = dsl::loadScenarioText(text, "worn_lab.rehab", ".", {});
-  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
-  if (r.runs.size() != 1u) {
-    ADD_FAILURE() << r.runs.size() << " runs";
-    return {};
-  }
-  return r.runs[0].scenario;
+  return testing::singleRun(text, "worn_lab.rehab");
 }
 
 std::vector<std::string> detections(const SimulationResult& r) {

@@ -25,22 +25,11 @@ const std::vector<std::string> kCondition{"gait.frequency=0.5Hz", "load=none", "
 
 Scenario conditionRun(const std::string& muscles, const std::string& uncertainty, const std::string& extra = "",
                       const std::vector<std::string>& condition = kCondition) {
-  const std::string text = "include \"" + std::string(REHABSIM_SOURCE_DIR) +
-                           "/scenarios/paper.rehab\"\n"
-                           "gait { cycles = 1 }\ndesign { model = nominal }\n"
-                           "safety { supervisor = " + (uncertainty == "off" ? std::string("off") : "on  muscle_uncertainty = " + uncertainty) +
-                           " }\n" + extra +
-                           (muscles.empty() ? "" : "sample 1 seed 1 { exoskeleton.muscles = choice[" + muscles + "] }\n");
-  dsl::LoadOptions options;
-  options.overrides = condition;
-  options.overrides.push_back("simulation.engine=fast");
-  const dsl::LoadResult r = dsl::loadScenarioText(text, "uncertainty.rehab", ".", options);
-  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
-  if (r.runs.size() != 1u) {
-    ADD_FAILURE() << r.runs.size() << " runs";
-    return {};
-  }
-  return r.runs[0].scenario;
+  const std::string safety =
+      "supervisor = " + (uncertainty == "off" ? std::string("off") : "on  muscle_uncertainty = " + uncertainty);
+  std::vector<std::string> overrides = condition;
+  overrides.push_back("simulation.engine=fast");
+  return testing::singleRun(testing::nominalDesignPaperCycle(safety, muscles, extra), "uncertainty.rehab", overrides);
 }
 
 const Reference& nominalReference() {

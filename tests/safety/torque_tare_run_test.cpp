@@ -18,20 +18,9 @@ namespace {
 // true muscle set drawn (the design model stays nominal), none: the nominal
 // run, on which the condition's reference is fitted (the designer's fit).
 Scenario conditionRun(const std::string& muscles, const std::string& tare) {
-  const std::string text = "include \"" + std::string(REHABSIM_SOURCE_DIR) +
-                           "/scenarios/paper.rehab\"\n"
-                           "gait { cycles = 1 }\ndesign { model = nominal }\n"
-                           "safety { supervisor = on  torque_tare = " + tare + " }\n" +
-                           (muscles.empty() ? "" : "sample 1 seed 1 { exoskeleton.muscles = choice[" + muscles + "] }\n");
-  dsl::LoadOptions options;
-  options.overrides = {"gait.frequency=0.5Hz", "load=none", "controller=bsmc", "simulation.engine=fast"};
-  const dsl::LoadResult r = dsl::loadScenarioText(text, "tare.rehab", ".", options);
-  EXPECT_TRUE(r.ok()) << r.formattedDiagnostics();
-  if (r.runs.size() != 1u) {
-    ADD_FAILURE() << r.runs.size() << " runs";
-    return {};
-  }
-  return r.runs[0].scenario;
+  return testing::singleRun(testing::nominalDesignPaperCycle("supervisor = on  torque_tare = " + tare, muscles),
+                            "tare.rehab",
+                            {"gait.frequency=0.5Hz", "load=none", "controller=bsmc", "simulation.engine=fast"});
 }
 
 Scenario weakMusclesRun(const std::string& tare) { return conditionRun("E2", tare); }
