@@ -824,26 +824,33 @@ void measuredKeys(Builder& b) {
     });
   };
   text("measured.time_column", [](RunState& s, const std::string& v) { s.scenario.measured.columns.time = v; });
+  // Each joint's columns; an optional channel written in the scenario sets
+  // its flag (a missing one is then an error).
+  using Column = PerJoint<std::string> MeasuredColumns::*;
+  using Flag = bool MeasuredColumns::*;
+  struct JointColumn {
+    const char* key;
+    Column column;
+    Flag written;  // nullptr: a column every measured file has
+  };
+  const JointColumn joint_columns[] = {
+      {"angle_column", &MeasuredColumns::angle, nullptr},
+      {"command_column", &MeasuredColumns::command, nullptr},
+      {"anterior_pressure_column", &MeasuredColumns::anterior_pressure, &MeasuredColumns::pressures_set},
+      {"posterior_pressure_column", &MeasuredColumns::posterior_pressure, &MeasuredColumns::pressures_set},
+      {"anterior_force_column", &MeasuredColumns::anterior_force, &MeasuredColumns::forces_set},
+      {"posterior_force_column", &MeasuredColumns::posterior_force, &MeasuredColumns::forces_set},
+  };
   for (Joint j : kJoints) {
-    const std::string p = std::string("measured.") + name(j) + ".";
-    text(p + "angle_column", [j](RunState& s, const std::string& v) { s.scenario.measured.columns.angle[j] = v; });
-    text(p + "command_column", [j](RunState& s, const std::string& v) { s.scenario.measured.columns.command[j] = v; });
-    text(p + "anterior_pressure_column", [j](RunState& s, const std::string& v) {
-      s.scenario.measured.columns.anterior_pressure[j] = v;
-      s.scenario.measured.columns.pressures_set = true;
-    });
-    text(p + "posterior_pressure_column", [j](RunState& s, const std::string& v) {
-      s.scenario.measured.columns.posterior_pressure[j] = v;
-      s.scenario.measured.columns.pressures_set = true;
-    });
-    text(p + "anterior_force_column", [j](RunState& s, const std::string& v) {
-      s.scenario.measured.columns.anterior_force[j] = v;
-      s.scenario.measured.columns.forces_set = true;
-    });
-    text(p + "posterior_force_column", [j](RunState& s, const std::string& v) {
-      s.scenario.measured.columns.posterior_force[j] = v;
-      s.scenario.measured.columns.forces_set = true;
-    });
+    for (const JointColumn& c : joint_columns) {
+      const Column column = c.column;
+      const Flag written = c.written;
+      text(std::string("measured.") + name(j) + "." + c.key, [j, column, written](RunState& s, const std::string& v) {
+        MeasuredColumns& columns = s.scenario.measured.columns;
+        (columns.*column)[j] = v;
+        if (written) columns.*written = true;
+      });
+    }
   }
   b.add("measured.pressures", [](KeyContext& c) {
     if (auto v = c.read.flag(c.value())) c.state.scenario.measured.columns.use_pressures = *v;
