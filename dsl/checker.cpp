@@ -160,12 +160,13 @@ void checkActuators(RunState& s, const SourceLocation& fallback, Diagnostics& d)
 }
 
 // Gains the scenario leaves unset are the defaults of the kind of controller
-// the run ends up with (a sweep may change the kind after the gains).
+// the run ends up with (a sweep may change the kind after the gains), and of
+// each joint's valve compensation.
 void fillDefaultGains(RunState& s) {
   ControllerConfig& c = s.scenario.controller;
-  const ControllerGains defaults = defaultGainsFor(c.kind, s.scenario.exoskeleton);
   const std::vector<GainField>& fields = controllerGainFields();
   for (Joint j : kJoints) {
+    const ControllerGains defaults = defaultGainsFor(c.kind, s.scenario.exoskeleton, c.valve_compensation[j]);
     for (std::size_t i = 0; i < fields.size(); ++i) {
       if (!(s.gains_set[j] & (1u << i))) c.gains[j].*fields[i].field = defaults.*fields[i].field;
     }

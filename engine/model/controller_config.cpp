@@ -51,18 +51,37 @@ namespace rehab {
 // worn leg, whose gains the inertia caps (tests/engine/worn_tracking_test.cpp,
 // TheGainLimitIsTheInertiaNotTheValve): the ratio grows. Hence one pair for
 // both joints by default; `--joint-rounds` is there for a user's own scenario.
-ControllerGains defaultGains(ControllerKind kind, Setup setup) {
+//
+// With the valve predictor (controller.valve_compensation = predictor,
+// engine/control/dead_time_predictor.h) the worn gains come from the same
+// procedure run with the predictor on: the gains above were chosen in the
+// delayed loop, and worn SMC at them is worse with the predictor than
+// without (0.221 / 1.543 against 0.091 / 0.720 deg, default scenario, 3
+// cycles). Produced by, at the commit that set them (--engine fast: the same
+// plant as Simbody to rounding):
+//   worn BSMC   `rehabsim tune --controller bsmc --set exoskeleton.setup=worn
+//                --set controller.valve_compensation=predictor --engine fast`
+//               c = 0.07229, scale 0.6873 (0.030 / 0.255 deg, 134 / 172 kPa/s)
+//   worn SMC    `... --controller smc ...`
+//               k_s = 38.12, scale 0.6516 (0.079 / 0.477 deg, 158 / 174 kPa/s)
+// The bench keeps the gains above: they already improve with the predictor
+// (BSMC 0.033 / 0.288 -> 0.016 / 0.181 deg, SMC 0.140 / 0.821 -> 0.047 /
+// 0.444 at 0.2 Hz, 2 cycles), and issue 9's band compares the worn leg with
+// the predictor against the bench's SPEC section 9 law
+// (tests/engine/worn_tracking_test.cpp, WithTheValvePredictor).
+ControllerGains defaultGains(ControllerKind kind, Setup setup, ValveCompensation compensation) {
   ControllerGains g;  // Table 1, BSMC: rho 0.025, alpha 0.1, beta 1, gamma 0.5
   const bool worn = setup == Setup::Worn;
+  const bool predicted = worn && compensation == ValveCompensation::Predictor;
   switch (kind) {
     case ControllerKind::Bsmc:
-      g.c1 = worn ? 0.07031 : 0.1768;
+      g.c1 = predicted ? 0.07229 : worn ? 0.07031 : 0.1768;
       g.c2 = g.c1;
-      g.input_gain_scale = worn ? 0.6936 : 0.7;
+      g.input_gain_scale = predicted ? 0.6873 : worn ? 0.6936 : 0.7;
       break;
     case ControllerKind::Smc:  // Table 1, SMC: rho 0.025, alpha 0.1
-      g.k_s = worn ? 25.08 : 152.2;
-      g.input_gain_scale = worn ? 0.5752 : 0.6673;
+      g.k_s = predicted ? 38.12 : worn ? 25.08 : 152.2;
+      g.input_gain_scale = predicted ? 0.6516 : worn ? 0.5752 : 0.6673;
       break;
     case ControllerKind::Pid:
       // Not in the paper, and unchanged by the set-up: a grid over kp {0.5,

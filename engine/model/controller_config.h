@@ -70,7 +70,12 @@ struct ControllerGains {
 // for rho, alpha, beta, gamma, and for the gains Table 1 does not give (c1,
 // c2, k_s, input_gain_scale) the result of the procedure documented in
 // controller_config.cpp.
-ControllerGains defaultGains(ControllerKind kind, Setup setup = Setup::Bench);
+// compensation = predictor: worn, the gains the same procedure chooses with
+// the valve predictor on (the gains tuned in the delayed loop are too soft
+// once the dead time is compensated); the bench keeps its defaults.
+// compensation = none: the gains above, unchanged.
+ControllerGains defaultGains(ControllerKind kind, Setup setup = Setup::Bench,
+                             ValveCompensation compensation = ValveCompensation::None);
 
 struct ControllerConfig {
   ControllerKind kind = ControllerKind::Bsmc;

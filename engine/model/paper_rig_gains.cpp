@@ -48,9 +48,9 @@ ControllerGains paperRigGains(ControllerKind kind, RigPlane plane) {
   return g;
 }
 
-ControllerGains defaultGainsFor(ControllerKind kind, const Exoskeleton& exo) {
+ControllerGains defaultGainsFor(ControllerKind kind, const Exoskeleton& exo, ValveCompensation compensation) {
   if (exo.paper_rig && exo.setup == Setup::Bench) return paperRigGains(kind, exo.plane);
-  return defaultGains(kind, exo.setup);
+  return defaultGains(kind, exo.setup, compensation);
 }
 
 }  // namespace rehab

@@ -14,6 +14,9 @@ ControllerGains paperRigGains(ControllerKind kind, RigPlane plane);
 // the bench paper rig, else defaultGains(kind, setup) (the default
 // exoskeleton's, unchanged). A worn paper rig keeps the worn defaults: the
 // rig was not tuned worn (`rehabsim tune` on the scenario gives its gains).
-ControllerGains defaultGainsFor(ControllerKind kind, const Exoskeleton& exoskeleton);
+// compensation: the joint's valve compensation (defaultGains; the rig's
+// gains are the same with and without it).
+ControllerGains defaultGainsFor(ControllerKind kind, const Exoskeleton& exoskeleton,
+                                ValveCompensation compensation = ValveCompensation::None);
 
 }  // namespace rehab
