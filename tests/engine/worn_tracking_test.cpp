@@ -3,6 +3,7 @@
 // gait cycles, the worn RMSE per joint is at most 1.5 times the bench's and
 // the chattering at most 2 times, for BSMC and SMC at 0.2 and 0.5 Hz and
 // subjects of 60 and 90 kg (the bench carries no leg: one bench run per case).
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -97,6 +98,130 @@ INSTANTIATE_TEST_SUITE_P(Defaults, WornTracking,
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
                          });
+
+// Issue 9's band with the valve-aware extension (controller.valve_compensation
+// = predictor, engine/control/dead_time_predictor.h): the worn leg with the
+// predictor and the gains the engine takes for it (defaultGains(kind, worn,
+// predictor): `rehabsim tune` run with the predictor on, the commands in
+// controller_config.cpp), against the bench's defaults without it (SPEC
+// section 9's law), over the same 2 cycles: the plain band, no relaxation.
+// BSMC meets it at 0.2 and 0.5 Hz, 60-90 kg (measured, worst cells: RMSE
+// 1.42 x at the 0.5 Hz hip, 60 kg; chattering 1.73 x at the 0.2 Hz hip,
+// 90 kg). SMC does not (0.5 Hz hip 1.52-1.61 x, 90 kg 0.2 Hz hip chattering
+// 2.06 x): SmcWithThePredictorMissesTheBandOnlyByItsStart below.
+// Also printed, not asserted: the same worn run against a bench with the
+// predictor too (BSMC up to 1.78 x RMSE, 1.99 x chattering).
+Scenario withPredictor(Scenario s) {
+  s.controller.valve_compensation = {ValveCompensation::Predictor, ValveCompensation::Predictor};
+  const ControllerGains g = defaultGains(s.controller.kind, s.exoskeleton.setup, ValveCompensation::Predictor);
+  s.controller.gains = {g, g};
+  return s;
+}
+
+Scenario fastTracking(ControllerKind kind, Setup setup, double frequency_Hz, double mass_kg) {
+  Scenario s = trackingScenario(kind, setup, frequency_Hz, mass_kg);
+  s.simulation.engine = PlantEngine::Fast;  // equal to Simbody to rounding (tests/fastplant)
+  return s;
+}
+
+void printRatios(const std::string& what, const JointMetrics& w, const JointMetrics& b) {
+  std::printf("%s: RMSE %.3f / %.3f deg (x%.2f), chattering %.0f / %.0f kPa/s (x%.2f)\n", what.c_str(), w.rmse_deg,
+              b.rmse_deg, w.rmse_deg / b.rmse_deg, w.chattering_kPa_per_s, b.chattering_kPa_per_s,
+              w.chattering_kPa_per_s / b.chattering_kPa_per_s);
+}
+
+class ValvePredictorBand : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ValvePredictorBand, WornWithItWithinThePlainBandsOfTheBench) {
+  const Case c = GetParam();
+  const Scenario bench_default = fastTracking(c.kind, Setup::Bench, c.frequency_Hz, 70.0);
+  const RunMetrics bench = track(bench_default);
+  const RunMetrics bench_predicted = track(withPredictor(bench_default));
+  for (double mass_kg : {60.0, 90.0}) {
+    const RunMetrics worn = track(withPredictor(fastTracking(c.kind, Setup::Worn, c.frequency_Hz, mass_kg)));
+    for (Joint j : kJoints) {
+      const Band band;
+      const JointMetrics& w = worn.joint[j];
+      const JointMetrics& b = bench.joint[j];
+      const std::string what = std::string(name(c.kind)) + " " + std::to_string(c.frequency_Hz) + " Hz " +
+                               std::to_string(static_cast<int>(mass_kg)) + " kg " + name(j) + ", worn with the predictor";
+      EXPECT_LE(w.rmse_deg, band.rmse_ratio * b.rmse_deg) << what << ": worn " << w.rmse_deg << " bench " << b.rmse_deg;
+      EXPECT_LE(w.chattering_kPa_per_s, band.chattering_ratio * b.chattering_kPa_per_s)
+          << what << ": worn " << w.chattering_kPa_per_s << " bench " << b.chattering_kPa_per_s;
+      printRatios(what + " / bench default", w, b);
+      printRatios(what + " / bench with it", w, bench_predicted.joint[j]);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(WithTheValvePredictor, ValvePredictorBand,
+                         ::testing::Values(Case{ControllerKind::Bsmc, 0.2}, Case{ControllerKind::Bsmc, 0.5}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
+                         });
+
+// Why SMC with the predictor misses the band: its start, not its tracking.
+// The leg starts at rest while the reference moves (knee 47 deg/s at t = 0).
+// The knee catches up within about 50 ms; its acceleration reaches the hip
+// through the leg's inertia coupling (the hip's model predicts it from the
+// knee's reference acceleration, not from the catch-up), and the hip's
+// velocity error integrates into an angle offset of about +0.3 deg. SMC's
+// Table 1 alpha (0.1 /s) removes an angle offset with a time constant of
+// 10 s, longer than the band's 2 cycles (4 s at 0.5 Hz), and k_s is held
+// near 40 /s by the worn leg's hip-knee mode (k_s 60: 1 200 kPa/s at the
+// hip), so the offset stays: at 0.5 Hz, 60 kg, it carries over half of the
+// hip's mean square error (mean 0.21, RMSE 0.28 deg; the bench default's
+// 0.12 of 0.18). Once it has decayed, over the last 2 of 20 cycles, the same
+// worn runs are within the plain band of the bench default's last 2 cycles
+// in every cell (measured: RMSE at most 1.27 x, chattering 1.75 x).
+// Not closed by any gain pair: a grid of k_s 30-55 x input_gain_scale
+// 0.55-0.75 with the predictor gives at best 1.52 x (RMSE) with 1.94 x
+// (chattering); `rehabsim tune ... --across` the band's conditions, with
+// --joint-rounds 1, --chattering-weight 0.001 / 0.004 or --margin 1.1, 1.61-2.38 x.
+// A larger alpha closes it (0.5 Hz hip 1.25 x at alpha 2) but is a change of
+// Table 1's SMC, and it improves a bench with the predictor as much.
+TEST(WornTracking, SmcWithThePredictorMissesTheBandOnlyByItsStart) {
+  const double cycles = 20.0;
+  auto lastTwoCycles = [&](Scenario s) {
+    s.gait.cycles = cycles;
+    s.simulation.metrics_start_s = (cycles - 2.0) / s.gait.frequency_Hz;
+    s.simulation.metrics_end_s = cycles / s.gait.frequency_Hz;
+    return s;
+  };
+  for (double frequency_Hz : {0.2, 0.5}) {
+    const RunMetrics bench = track(lastTwoCycles(fastTracking(ControllerKind::Smc, Setup::Bench, frequency_Hz, 70.0)));
+    for (double mass_kg : {60.0, 90.0}) {
+      const Scenario worn = withPredictor(fastTracking(ControllerKind::Smc, Setup::Worn, frequency_Hz, mass_kg));
+      const RunMetrics late = track(lastTwoCycles(worn));
+      for (Joint j : kJoints) {
+        const Band band;
+        const std::string what = "smc " + std::to_string(frequency_Hz) + " Hz " +
+                                 std::to_string(static_cast<int>(mass_kg)) + " kg " + name(j) + ", last 2 of 20 cycles";
+        EXPECT_LE(late.joint[j].rmse_deg, band.rmse_ratio * bench.joint[j].rmse_deg) << what;
+        EXPECT_LE(late.joint[j].chattering_kPa_per_s, band.chattering_ratio * bench.joint[j].chattering_kPa_per_s) << what;
+        printRatios(what, late.joint[j], bench.joint[j]);
+      }
+    }
+  }
+  // The 2-cycle run's hip error at 0.5 Hz, 60 kg: mostly the start's offset.
+  const Scenario worn = withPredictor(fastTracking(ControllerKind::Smc, Setup::Worn, 0.5, 60.0));
+  const GaitProfile profile =
+      io::loadBuiltinGaitProfile("opensim_subject01", std::string(REHABSIM_SOURCE_DIR) + "/gait_data");
+  const FitResult fit = fitReference(worn, profile);
+  ASSERT_TRUE(fit.feasible) << fit.message;
+  const SimulationResult r = simulate(worn, *fit.reference);
+  double sum_deg = 0.0, sum_sq_deg2 = 0.0;
+  for (const auto& sample : r.record.samples) {
+    const double e_deg = (sample.joint.hip.angle_rad - sample.joint.hip.reference_rad) * units::kRadToDeg;
+    sum_deg += e_deg;
+    sum_sq_deg2 += e_deg * e_deg;
+  }
+  const double n = static_cast<double>(r.record.samples.size());
+  const double mean_deg = sum_deg / n, mean_square_deg2 = sum_sq_deg2 / n;
+  std::printf("smc 0.5 Hz 60 kg hip, worn with the predictor, 2 cycles: mean error %.3f deg, RMSE %.3f deg\n", mean_deg,
+              std::sqrt(mean_square_deg2));
+  EXPECT_GT(mean_deg * mean_deg, 0.5 * mean_square_deg2);
+}
 
 // The normative passive moments belong in the worn leg's nominal model:
 // without them the tde correction, low-passed at 2 Hz, carries the default
