@@ -31,6 +31,12 @@ Scenario trackingScenario(ControllerKind kind, Setup setup, double frequency_Hz,
 
 RunMetrics track(const Scenario& s) { return testing::trackFittedReference(s); }
 
+void printRatios(const std::string& what, const JointMetrics& w, const JointMetrics& b) {
+  std::printf("%s: RMSE %.3f / %.3f deg (x%.2f), chattering %.0f / %.0f kPa/s (x%.2f)\n", what.c_str(), w.rmse_deg,
+              b.rmse_deg, w.rmse_deg / b.rmse_deg, w.chattering_kPa_per_s, b.chattering_kPa_per_s,
+              w.chattering_kPa_per_s / b.chattering_kPa_per_s);
+}
+
 struct Band {
   double rmse_ratio = 1.5;
   double chattering_ratio = 2.0;
@@ -85,9 +91,7 @@ TEST_P(WornTracking, WithinTheBandsOfTheBench) {
       EXPECT_LE(w.rmse_deg, band.rmse_ratio * b.rmse_deg) << what << ": worn " << w.rmse_deg << " bench " << b.rmse_deg;
       EXPECT_LE(w.chattering_kPa_per_s, band.chattering_ratio * b.chattering_kPa_per_s)
           << what << ": worn " << w.chattering_kPa_per_s << " bench " << b.chattering_kPa_per_s;
-      std::printf("%s: RMSE %.3f / %.3f deg (x%.2f), chattering %.0f / %.0f kPa/s (x%.2f)\n", what.c_str(), w.rmse_deg,
-                  b.rmse_deg, w.rmse_deg / b.rmse_deg, w.chattering_kPa_per_s, b.chattering_kPa_per_s,
-                  w.chattering_kPa_per_s / b.chattering_kPa_per_s);
+      printRatios(what, w, b);
     }
   }
 }
@@ -122,12 +126,6 @@ Scenario fastTracking(ControllerKind kind, Setup setup, double frequency_Hz, dou
   Scenario s = trackingScenario(kind, setup, frequency_Hz, mass_kg);
   s.simulation.engine = PlantEngine::Fast;  // equal to Simbody to rounding (tests/fastplant)
   return s;
-}
-
-void printRatios(const std::string& what, const JointMetrics& w, const JointMetrics& b) {
-  std::printf("%s: RMSE %.3f / %.3f deg (x%.2f), chattering %.0f / %.0f kPa/s (x%.2f)\n", what.c_str(), w.rmse_deg,
-              b.rmse_deg, w.rmse_deg / b.rmse_deg, w.chattering_kPa_per_s, b.chattering_kPa_per_s,
-              w.chattering_kPa_per_s / b.chattering_kPa_per_s);
 }
 
 class ValvePredictorBand : public ::testing::TestWithParam<Case> {};
