@@ -21,6 +21,7 @@
 #include "engine/safety/safety_metrics.h"
 #include "engine/safety/safety_supervisor.h"
 #include "engine/sim/angle_sensor.h"
+#include "engine/sim/cuff_levers.h"
 #include "engine/sim/fast_plant.h"
 #include "engine/sim/simbody_plant.h"
 #include "engine/sim/torque_margin.h"
@@ -64,14 +65,6 @@ CommandLimits commandLimits(const JointActuator& a, double anterior_offset_Pa, d
   const double Pmax = a.valve.max_pressure_Pa;
   return {std::max(Pmin - P0 - anterior_offset_Pa, P0 + posterior_offset_Pa - Pmax),
           std::min(Pmax - P0 - anterior_offset_Pa, P0 + posterior_offset_Pa - Pmin)};
-}
-
-// The cuffs' lever arms [m]: the thigh cuff at thigh_fraction of the thigh
-// from the hip, the shank cuff at shank_fraction of the shank from the knee
-// (dsl/KEYS.md, exoskeleton cuffs). A cuff's force is the joint's muscle
-// torque over its lever arm.
-PerJoint<double> cuffLevers_m(const Cuffs& cuffs, const LegParameters& leg) {
-  return {cuffs.thigh_fraction * leg.thigh_length_m, cuffs.shank_fraction * leg.shank_length_m};
 }
 
 // The sampled closed loop, one object per run: the plant (either engine,
@@ -390,7 +383,7 @@ class ClosedLoop {
     // The torque tare's reference: the design model's own start equilibrium
     // (its pressures at rest at the start pose), never the true plant's.
     d.design_rest_Pa = solveStartEquilibrium(design_, design_leg_, start_.hip, start_.knee).muscle_pressure_Pa;
-    d.cuff_lever_m = cuffLevers_m(scenario_.exoskeleton.cuffs, leg_);
+    d.cuff_lever_m = supervisorCuffLevers_m(scenario_);  // the design subject's, not the true leg's
     d.limit_rad = safety_limits_;
     d.valve_dead_time_samples = static_cast<int>(dead_time_.hip->delaySamples());
     d.sensor_resolution_rad = scenario_.sensor.quantisation_rad;
