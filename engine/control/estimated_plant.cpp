@@ -15,7 +15,11 @@ LawView EstimatedPlant::view(const ControlInput& measured) {
   // zeta_hat from the measured signals (the tde estimate needs a(k-1) and the
   // acting command), then what the compensation makes of state and zeta_hat.
   const double zeta_hat_measured = zeta_hat_.estimate_rad_s2(measured, lambda_hat_);
-  return compensator_.view(measured, zeta_hat_measured, zeta_hat_.valve());
+  LawView view = compensator_.view(measured, zeta_hat_measured, zeta_hat_.valve());
+  // predictor_lead: the drift of the reference state T ahead (valve_lead.h);
+  // only the command sees it, the estimators record u(k) as it is.
+  view.zeta_hat_rad_s2 += measured.valve_lead_rad_s2;
+  return view;
 }
 
 double EstimatedPlant::command_Pa(double desired_acceleration_rad_s2, const LawView& view) {

@@ -60,6 +60,11 @@ struct ControlInput {
   // from a(k-1) through the same filter, so both sides lag alike.
   double sensor_filter_cutoff_Hz = 0.0;
   JointCoupling coupling;
+  // L(k) of the valve compensation `predictor_lead` [rad/s^2]: the design
+  // model's drift at the reference state kValveLead_s ahead minus at the
+  // reference state now (engine/control/valve_lead.h), added to the law's
+  // zeta_hat on the command side only. 0 otherwise.
+  double valve_lead_rad_s2 = 0.0;
 };
 
 // A sampled controller of one joint: called once per sample, returns the

@@ -69,19 +69,39 @@ namespace rehab {
 // 0.444 at 0.2 Hz, 2 cycles), and issue 9's band compares the worn leg with
 // the predictor against the bench's SPEC section 9 law
 // (tests/engine/worn_tracking_test.cpp, WithTheValvePredictor).
+//
+// With the predictor and the drift lead (controller.valve_compensation =
+// predictor_lead, engine/control/valve_lead.h, T = 20 ms) both set-ups take
+// the gains of the same procedure run with it on: the lead feeds forward the
+// drift the valve's lag would otherwise leave to the feedback, and the
+// input_gain_scale the law can use rises with it (worn BSMC at the predictor
+// gains, scale 0.69: 0.050 / 0.385 deg with the lead against 0.027 / 0.245
+// without; at 0.80: 0.023 / 0.167; 70 kg, 0.2 Hz, 2 cycles). Produced by, at
+// the commit that set them:
+//   worn BSMC   `rehabsim tune --controller bsmc --set exoskeleton.setup=worn
+//                --set controller.valve_compensation=predictor_lead --engine fast`
+//               c = 0.07354, scale 0.8049 (0.027 / 0.181 deg, 129 / 171 kPa/s)
+//   worn SMC    `... --controller smc ...`
+//               k_s = 39.01, scale 0.7788 (0.055 / 0.361 deg, 143 / 175 kPa/s)
+//   bench BSMC  `rehabsim tune --controller bsmc
+//                --set controller.valve_compensation=predictor_lead --engine fast`
+//               c = 0.2163, scale 0.8169 (0.013 / 0.103 deg, 90 / 109 kPa/s)
+//   bench SMC   `... --controller smc ...`
+//               k_s = 231.3, scale 0.7859 (0.020 / 0.239 deg, 115 / 115 kPa/s)
 ControllerGains defaultGains(ControllerKind kind, Setup setup, ValveCompensation compensation) {
   ControllerGains g;  // Table 1, BSMC: rho 0.025, alpha 0.1, beta 1, gamma 0.5
   const bool worn = setup == Setup::Worn;
   const bool predicted = worn && compensation == ValveCompensation::Predictor;
+  const bool led = compensation == ValveCompensation::PredictorLead;
   switch (kind) {
     case ControllerKind::Bsmc:
-      g.c1 = predicted ? 0.07229 : worn ? 0.07031 : 0.1768;
+      g.c1 = led ? (worn ? 0.07354 : 0.2163) : predicted ? 0.07229 : worn ? 0.07031 : 0.1768;
       g.c2 = g.c1;
-      g.input_gain_scale = predicted ? 0.6873 : worn ? 0.6936 : 0.7;
+      g.input_gain_scale = led ? (worn ? 0.8049 : 0.8169) : predicted ? 0.6873 : worn ? 0.6936 : 0.7;
       break;
     case ControllerKind::Smc:  // Table 1, SMC: rho 0.025, alpha 0.1
-      g.k_s = predicted ? 38.12 : worn ? 25.08 : 152.2;
-      g.input_gain_scale = predicted ? 0.6516 : worn ? 0.5752 : 0.6673;
+      g.k_s = led ? (worn ? 39.01 : 231.3) : predicted ? 38.12 : worn ? 25.08 : 152.2;
+      g.input_gain_scale = led ? (worn ? 0.7788 : 0.7859) : predicted ? 0.6516 : worn ? 0.5752 : 0.6673;
       break;
     case ControllerKind::Pid:
       // Not in the paper, and unchanged by the set-up: a grid over kp {0.5,

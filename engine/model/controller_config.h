@@ -27,12 +27,16 @@ struct EnumNames<ZetaEstimator> {
 // predictor = the law acts on the joint state the design model predicts one
 // nominal dead time ahead, from the measured state and the commands already
 // sent but not yet acting (a finite-horizon state predictor, Manitius &
-// Olbrot 1979; Normey-Rico & Camacho 2007). PID ignores it.
-enum class ValveCompensation { None, Predictor };
+// Olbrot 1979; Normey-Rico & Camacho 2007); predictor_lead = the predictor
+// plus a feedforward of the design model's drift over the valve's lag: the
+// law answers the drift of the reference state kValveLead_s ahead
+// (engine/control/valve_lead.h). PID ignores both.
+enum class ValveCompensation { None, Predictor, PredictorLead };
 template <>
 struct EnumNames<ValveCompensation> {
-  static constexpr std::array<EnumName<ValveCompensation>, 2> table{
-      {{"none", ValveCompensation::None}, {"predictor", ValveCompensation::Predictor}}};
+  static constexpr std::array<EnumName<ValveCompensation>, 3> table{{{"none", ValveCompensation::None},
+                                                                     {"predictor", ValveCompensation::Predictor},
+                                                                     {"predictor_lead", ValveCompensation::PredictorLead}}};
 };
 
 // Gains of one joint's controller; which of them apply depends on the kind.
@@ -73,6 +77,9 @@ struct ControllerGains {
 // compensation = predictor: worn, the gains the same procedure chooses with
 // the valve predictor on (the gains tuned in the delayed loop are too soft
 // once the dead time is compensated); the bench keeps its defaults.
+// compensation = predictor_lead: on both set-ups, the gains the same
+// procedure chooses with it on (the lead changes the input gain the law can
+// use).
 // compensation = none: the gains above, unchanged.
 ControllerGains defaultGains(ControllerKind kind, Setup setup = Setup::Bench,
                              ValveCompensation compensation = ValveCompensation::None);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/control/joint_controller.h"
+#include "engine/control/valve_lead.h"
 #include "engine/faults/fault_schedule.h"
 #include "engine/metrics/interaction_metrics.h"
 #include "engine/metrics/metrics.h"
@@ -254,7 +255,8 @@ class ClosedLoop {
     in.command_min_Pa = limits_[j].min_Pa;
     in.command_max_Pa = limits_[j].max_Pa;
     in.valve_dead_time_samples = nominal_delay_samples_[j];
-    if (scenario_.controller.valve_compensation[j] == ValveCompensation::Predictor) {
+    const ValveCompensation compensation = scenario_.controller.valve_compensation[j];
+    if (compensation != ValveCompensation::None) {
       // The valve predictor's reference, one nominal dead time ahead.
       in.reference_ahead_samples = nominal_delay_samples_[j];
       for (std::size_t i = 0; i < in.reference_ahead.size(); ++i) {
@@ -268,7 +270,19 @@ class ClosedLoop {
     in.coupling.inertia_ratio = M.m12 / (j == Joint::Hip ? M.m11 : M.m22);
     in.coupling.other_previous_acceleration_rad_s2 = both[other(j)].previous_acceleration_rad_s2;
     in.coupling.other_reference_acceleration_rad_s2 = reference_.at(other(j), t).acceleration_rad_s2;
+    if (compensation == ValveCompensation::PredictorLead) {
+      const DesignDrift drift = [this, j](const PerJoint<ReferencePoint>& state) {
+        PerJoint<AngleEstimate> at;
+        for (Joint i : kJoints) at[i] = {state[i].angle_rad, state[i].velocity_rad_s, 0.0, false};
+        return nominalDriftAcceleration(j, at);
+      };
+      in.valve_lead_rad_s2 = valveLead_rad_s2(drift, referenceOfBoth(t), referenceOfBoth(t + kValveLead_s));
+    }
     return in;
+  }
+
+  PerJoint<ReferencePoint> referenceOfBoth(double t) const {
+    return {reference_.at(Joint::Hip, t), reference_.at(Joint::Knee, t)};
   }
 
   void record(Joint j, const PlantReading& state, const ControlInput& in, const AngleEstimate& measured, double u,

@@ -158,6 +158,52 @@ INSTANTIATE_TEST_SUITE_P(WithTheValvePredictor, ValvePredictorBand,
                            return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
                          });
 
+// Issue 9's band with the predictor and the drift lead
+// (controller.valve_compensation = predictor_lead, engine/control/valve_lead.h:
+// the law answers the design model's drift at the reference state 20 ms
+// ahead) and the gains the engine takes for it (defaultGains(kind, worn,
+// predictor_lead), `rehabsim tune` run with it on), against the bench's
+// defaults without it: the plain band, no relaxation, BSMC and SMC, 0.2 and
+// 0.5 Hz, 60, 70 and 90 kg, 2 cycles. Measured worst cells: BSMC RMSE 1.36 x
+// (0.5 Hz hip, 60 kg), chattering 1.63 x (0.5 Hz hip, 90 kg); SMC RMSE 1.35 x
+// (0.5 Hz hip, 60 kg), chattering 1.69 x (0.2 Hz knee, 90 kg); with the
+// predictor alone SMC's 0.5 Hz hip is at 1.52-1.61 x (below).
+Scenario withLead(Scenario s) {
+  s.controller.valve_compensation = {ValveCompensation::PredictorLead, ValveCompensation::PredictorLead};
+  const ControllerGains g = defaultGains(s.controller.kind, s.exoskeleton.setup, ValveCompensation::PredictorLead);
+  s.controller.gains = {g, g};
+  return s;
+}
+
+class ValveLeadBand : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ValveLeadBand, WornWithItWithinThePlainBandsOfTheBench) {
+  const Case c = GetParam();
+  const RunMetrics bench = track(fastTracking(c.kind, Setup::Bench, c.frequency_Hz, 70.0));
+  for (double mass_kg : {60.0, 70.0, 90.0}) {
+    const RunMetrics worn = track(withLead(fastTracking(c.kind, Setup::Worn, c.frequency_Hz, mass_kg)));
+    for (Joint j : kJoints) {
+      const Band band;
+      const JointMetrics& w = worn.joint[j];
+      const JointMetrics& b = bench.joint[j];
+      const std::string what = std::string(name(c.kind)) + " " + std::to_string(c.frequency_Hz) + " Hz " +
+                               std::to_string(static_cast<int>(mass_kg)) + " kg " + name(j) +
+                               ", worn with predictor_lead / bench default";
+      EXPECT_LE(w.rmse_deg, band.rmse_ratio * b.rmse_deg) << what << ": worn " << w.rmse_deg << " bench " << b.rmse_deg;
+      EXPECT_LE(w.chattering_kPa_per_s, band.chattering_ratio * b.chattering_kPa_per_s)
+          << what << ": worn " << w.chattering_kPa_per_s << " bench " << b.chattering_kPa_per_s;
+      printRatios(what, w, b);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(WithTheValveLead, ValveLeadBand,
+                         ::testing::Values(Case{ControllerKind::Bsmc, 0.2}, Case{ControllerKind::Bsmc, 0.5},
+                                           Case{ControllerKind::Smc, 0.2}, Case{ControllerKind::Smc, 0.5}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
+                         });
+
 // Why SMC with the predictor misses the band: its start, not its tracking.
 // The leg starts at rest while the reference moves (knee 47 deg/s at t = 0).
 // The knee catches up within about 50 ms; its acceleration reaches the hip
