@@ -40,8 +40,11 @@ namespace rehab {
 //   T = 40 ms  BSMC 1.31 / 1.74  SMC 1.08 / 1.90
 //   T = 50 ms  BSMC 1.50 / 1.63  SMC 1.16 / 1.69
 //   T = 60 ms  BSMC 1.51 / 1.70  SMC 1.18 / 1.70 (misses)
-// 20 ms: the band's widest margin over both limits and the lowest tuner
-// objective for SMC (0.552 against 0.641 at 40 ms; BSMC 0.405 at both).
+// 20 ms: of the T that meet the band for both laws (20, 40, 50 ms), the
+// widest margin over both limits (50 ms leaves BSMC's 0.5 Hz hip at 1.50 x,
+// 40 ms SMC's chattering at 1.90 x), and a lower tuner objective for SMC
+// than 40 ms (0.552 against 0.641; 0.548 at 50 ms; BSMC 0.405 at 20 and 40,
+// 0.385 at 50).
 inline constexpr double kValveLead_s = 0.020;
 
 // z_d of one joint at a state of both joints (each ReferencePoint's angle
