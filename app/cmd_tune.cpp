@@ -1,6 +1,6 @@
 // `rehabsim tune [SCENARIO] [--controller K] [-o DIR]`: chooses the gains
-// Table 1 does not give (BSMC c1 = c2, SMC k_s, and input_gain_scale) on the
-// scenario's own plant by the one documented procedure of
+// Table 1 does not give (BSMC c1 = c2, SMC k_s, and input_gain_scale) and
+// PID's kp, ki, kd on the scenario's own plant by the one documented procedure of
 // engine/tuning/gain_tuner.h, prints them, and writes them as a scenario
 // fragment (tuned_gains.rehab) to include.
 #include <chrono>
@@ -72,9 +72,21 @@ std::string fragment(const Scenario& s, const TuneResult& r, const TuneSettings&
        << r.rmse_deg.knee << " deg, chattering " << r.chattering_kPa_per_s.hip << " / " << r.chattering_kPa_per_s.knee
        << " kPa/s\n";
   text << "controller " << name(r.kind) << " {\n";
-  const bool shared = r.primary.hip == r.primary.knee && r.input_gain_scale.hip == r.input_gain_scale.knee;
+  const bool shared = r.primary.hip == r.primary.knee && r.input_gain_scale.hip == r.input_gain_scale.knee &&
+                      r.derivative_time_s.hip == r.derivative_time_s.knee &&
+                      r.integral_rate_per_s.hip == r.integral_rate_per_s.knee;
   for (Joint j : kJoints) {
     const std::string prefix = shared ? "" : std::string(name(j)) + ".";
+    if (r.kind == ControllerKind::Pid) {
+      // kd = T_d kp, ki = kp / T_i (the DSL's units: kPa per rad).
+      text << "  # " << prefix << "T_d = " << r.derivative_time_s[j] << " s, 1/T_i = " << r.integral_rate_per_s[j]
+           << " /s\n";
+      text << "  " << prefix << "kp = " << r.gains[j].kp_Pa_per_rad / 1e3 << " kPa/rad\n";
+      text << "  " << prefix << "ki = " << r.gains[j].ki_Pa_per_rad_s / 1e3 << " kPa/rad/s\n";
+      text << "  " << prefix << "kd = " << r.gains[j].kd_Pa_s_per_rad / 1e3 << " kPa*s/rad\n";
+      if (shared) break;
+      continue;
+    }
     if (r.kind == ControllerKind::Bsmc) {
       text << "  " << prefix << "c1 = " << r.primary[j] << "\n  " << prefix << "c2 = " << r.primary[j] << "\n";
     } else {
@@ -103,10 +115,6 @@ int runTune(const TuneOptions& o, const std::string& command) {
     ScenarioLoad load = loadScenario(options);
     std::cerr << load.error;
     if (!load.ok) return kExitFailure;
-    if (load.scenario.controller.kind == ControllerKind::Pid) {
-      std::cerr << "rehabsim tune: only the sliding-mode controllers are tuned (--controller bsmc or smc)\n";
-      return kExitUsage;
-    }
     references.push_back(buildReference(load.scenario));
     if (!references.back().ok) {
       std::cerr << "rehabsim tune: " << load.scenario.name << ": " << references.back().error << "\n";
@@ -155,8 +163,9 @@ int runTune(const TuneOptions& o, const std::string& command) {
 void addTuneCommand(CLI::App& root, Action& action) {
   auto options = std::make_shared<TuneOptions>();
   CLI::App* sub = root.add_subcommand(
-      "tune", "Choose the sliding-mode gains Table 1 does not give on the scenario's own plant and print them "
-              "as a scenario fragment to include");
+      "tune", "Choose the controller's gains (BSMC c1 = c2, SMC k_s, their input_gain_scale; PID kp, ki, kd) on "
+              "the scenario's own plant by one procedure for every kind and print them as a scenario fragment to "
+              "include");
   addScenarioOptions(*sub, options->scenario);
   addEngineOption(*sub, options->scenario.engine);
   sub->add_option("-o,--output", options->output, "Folder to write tuned_gains.rehab to");

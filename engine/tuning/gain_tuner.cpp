@@ -15,24 +15,49 @@ namespace rehab {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-const double kScales[] = {0.5, 0.7, 1.0, 1.4, 2.0};
+constexpr std::size_t kMaxShape = 2;  // shape numbers of a kind: 1 (bsmc, smc) or 2 (pid)
 
-// The primary gain and input_gain_scale of each joint.
+// The primary gain and shape numbers of each joint (unused shape numbers 0).
 struct Choice {
   PerJoint<double> primary{0.0, 0.0};
-  PerJoint<double> scale{0.0, 0.0};
-  std::array<double, 4> key() const { return {primary.hip, scale.hip, primary.knee, scale.knee}; }
+  PerJoint<std::array<double, kMaxShape>> shape{{0.0, 0.0}, {0.0, 0.0}};
+  std::array<double, 6> key() const {
+    return {primary.hip, shape.hip[0], primary.knee, shape.knee[0], shape.hip[1], shape.knee[1]};
+  }
 };
 
-ControllerGains withChoice(ControllerGains g, ControllerKind kind, double primary, double scale) {
-  if (kind == ControllerKind::Bsmc) {
-    g.c1 = primary;
-    g.c2 = primary;
-  } else {
-    g.k_s = primary;
+ControllerGains withChoice(ControllerGains g, ControllerKind kind, double primary,
+                           const std::array<double, kMaxShape>& shape) {
+  switch (kind) {
+    case ControllerKind::Bsmc:
+      g.c1 = primary;
+      g.c2 = primary;
+      g.input_gain_scale = shape[0];
+      break;
+    case ControllerKind::Smc:
+      g.k_s = primary;
+      g.input_gain_scale = shape[0];
+      break;
+    case ControllerKind::Pid:
+      g.kp_Pa_per_rad = primary;
+      g.kd_Pa_s_per_rad = shape[0] * primary;  // T_d kp
+      g.ki_Pa_per_rad_s = shape[1] * primary;  // kp / T_i
+      break;
   }
-  g.input_gain_scale = scale;
   return g;
+}
+
+// The shape numbers by name (TuneEvaluation, TuneResult).
+template <typename T>
+void nameShape(ControllerKind kind, const PerJoint<std::array<double, kMaxShape>>& shape, T& out) {
+  for (Joint j : kJoints) {
+    if (kind == ControllerKind::Pid) {
+      out.derivative_time_s[j] = shape[j][0];
+      out.integral_rate_per_s[j] = shape[j][1];
+    } else {
+      out.input_gain_scale[j] = shape[j][0];
+    }
+  }
 }
 
 // Closed-loop runs of the conditions, memoised by (p, s).
@@ -66,7 +91,7 @@ class Evaluator {
     for (std::size_t i = 0; i < scenarios_.size(); ++i) {
       Scenario s = scenarios_[i];
       for (Joint j : kJoints) {
-        s.controller.gains[j] = withChoice(s.controller.gains[j], s.controller.kind, choice.primary[j], choice.scale[j]);
+        s.controller.gains[j] = withChoice(s.controller.gains[j], s.controller.kind, choice.primary[j], choice.shape[j]);
       }
       PerJoint<double> rmse{kInfinity, kInfinity}, chattering{kInfinity, kInfinity};
       try {
@@ -83,7 +108,11 @@ class Evaluator {
       r.chattering.push_back(chattering);
     }
     r.objective = std::isfinite(sum) ? sum / static_cast<double>(scenarios_.size()) : kInfinity;
-    out_.evaluations.push_back({choice.primary, choice.scale, r.objective});
+    TuneEvaluation evaluation;
+    evaluation.primary = choice.primary;
+    nameShape(scenarios_.front().controller.kind, choice.shape, evaluation);
+    evaluation.objective = r.objective;
+    out_.evaluations.push_back(evaluation);
     return runs_.emplace(key, std::move(r)).first->second;
   }
 
@@ -99,7 +128,7 @@ class Evaluator {
   std::vector<const Reference*> references_;
   TuneSettings settings_;
   TuneResult& out_;
-  std::map<std::array<double, 4>, Run> runs_;
+  std::map<std::array<double, 6>, Run> runs_;
 };
 
 // Golden-section search of f on [lo, hi] (log coordinates), a fixed number of
@@ -144,9 +173,20 @@ PrimaryGain primaryGain(ControllerKind kind) {
   switch (kind) {
     case ControllerKind::Bsmc: return {"c1 = c2", 0.02, 0.5};
     case ControllerKind::Smc: return {"k_s", 5.0, 400.0};
-    case ControllerKind::Pid: break;
+    case ControllerKind::Pid: return {"kp", 1.0e5, 5.0e7};  // Pa/rad
   }
-  throw std::invalid_argument("tune: only the sliding-mode controllers (bsmc, smc) are tuned");
+  throw std::invalid_argument("tune: unknown controller kind");
+}
+
+std::vector<ShapeGain> shapeGains(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::Bsmc:
+    case ControllerKind::Smc: return {{"input_gain_scale", {0.5, 0.7, 1.0, 1.4, 2.0}}};
+    case ControllerKind::Pid:
+      return {{"T_d = kd / kp [s]", {0.00625, 0.0125, 0.025, 0.05, 0.1}},
+              {"1/T_i = ki / kp [1/s]", {0.5, 1.0, 2.0, 4.0, 8.0}}};
+  }
+  throw std::invalid_argument("tune: unknown controller kind");
 }
 
 TuneResult tuneGains(const Scenario& scenario, const Reference& reference, const TuneSettings& settings) {
@@ -161,6 +201,7 @@ TuneResult tuneGains(const std::vector<TuneCondition>& conditions, const TuneSet
     if (c.scenario->controller.kind != kind) throw std::invalid_argument("tune: the conditions have different controllers");
   }
   const PrimaryGain range = primaryGain(kind);
+  const std::vector<ShapeGain> shapes = shapeGains(kind);
   if (settings.grid_points < 3 || settings.golden_iterations < 0 || !(settings.cycles > 0.0) ||
       !(settings.margin_factor >= 1.0) || !(settings.chattering_weight_deg_per_kPa_s >= 0.0) ||
       settings.joint_rounds < 0) {
@@ -175,42 +216,71 @@ TuneResult tuneGains(const std::vector<TuneCondition>& conditions, const TuneSet
   const double log_lo = std::log(range.min), log_hi = std::log(range.max);
   const int n = settings.grid_points;
   auto gridP = [&](int i) { return std::exp(log_lo + (log_hi - log_lo) * i / (n - 1)); };
-  const int n_scales = static_cast<int>(std::size(kScales));
+  // The shape grid's combinations, the last shape number fastest.
+  std::vector<std::vector<int>> combinations{{}};
+  for (const ShapeGain& shape : shapes) {
+    std::vector<std::vector<int>> product;
+    for (const std::vector<int>& c : combinations) {
+      for (int k = 0; k < static_cast<int>(shape.grid.size()); ++k) {
+        product.push_back(c);
+        product.back().push_back(k);
+      }
+    }
+    combinations = std::move(product);
+  }
   auto search = [&](const Choice& start, const std::vector<Joint>& joints) {
-    auto at = [&](double p, double s) {
+    auto at = [&](double p, const std::array<double, kMaxShape>& q) {
       Choice c = start;
       for (Joint j : joints) {
         c.primary[j] = p;
-        c.scale[j] = s;
+        c.shape[j] = q;
       }
       return c;
     };
-    // 1. Grid, log-spaced in p.
-    int best_i = 0, best_s = 0;
+    auto gridShape = [&](const std::vector<int>& combination) {
+      std::array<double, kMaxShape> q{0.0, 0.0};
+      for (std::size_t k = 0; k < shapes.size(); ++k) q[k] = shapes[k].grid[combination[k]];
+      return q;
+    };
+    // 1. Grid, log-spaced in p, x the shape's grid.
+    int best_i = 0;
+    std::size_t best_c = 0;
     double best = kInfinity;
     for (int i = 0; i < n; ++i) {
-      for (int si = 0; si < n_scales; ++si) {
-        const double J = evaluator.robust(at(gridP(i), kScales[si]));
+      for (std::size_t c = 0; c < combinations.size(); ++c) {
+        const double J = evaluator.robust(at(gridP(i), gridShape(combinations[c])));
         if (J < best) {
           best = J;
           best_i = i;
-          best_s = si;
+          best_c = c;
         }
       }
     }
     if (!std::isfinite(best)) return std::make_pair(start, kInfinity);
-    // 2. Golden section on log p at the best scale, between the grid neighbours.
-    const double grid_scale = kScales[best_s];
+    // 2. Golden section on log p at the best shape, between the grid neighbours.
+    std::array<double, kMaxShape> shape = gridShape(combinations[best_c]);
     const double p_lo = std::log(gridP(std::max(0, best_i - 1))), p_hi = std::log(gridP(std::min(n - 1, best_i + 1)));
-    const auto [log_p, J_p] = goldenSection([&](double x) { return evaluator.robust(at(std::exp(x), grid_scale)); },
+    const auto [log_p, J_p] = goldenSection([&](double x) { return evaluator.robust(at(std::exp(x), shape)); },
                                             p_lo, p_hi, settings.golden_iterations, std::log(gridP(best_i)), best);
     const double primary = std::exp(log_p);
-    // 3. Golden section on log s at that p.
-    const double s_lo = std::log(kScales[std::max(0, best_s - 1)]);
-    const double s_hi = std::log(kScales[std::min(n_scales - 1, best_s + 1)]);
-    const auto [log_s, J_s] = goldenSection([&](double x) { return evaluator.robust(at(primary, std::exp(x))); },
-                                            s_lo, s_hi, settings.golden_iterations, std::log(grid_scale), J_p);
-    return std::make_pair(at(primary, std::exp(log_s)), J_s);
+    // 3. Golden section on the log of each shape number in turn, at that p,
+    // between its grid neighbours.
+    double J = J_p;
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      const std::vector<double>& grid = shapes[k].grid;
+      const int last = static_cast<int>(grid.size()) - 1, at_k = combinations[best_c][k];
+      const double q_lo = std::log(grid[std::max(0, at_k - 1)]), q_hi = std::log(grid[std::min(last, at_k + 1)]);
+      const auto [log_q, J_q] = goldenSection(
+          [&](double x) {
+            std::array<double, kMaxShape> q = shape;
+            q[k] = std::exp(x);
+            return evaluator.robust(at(primary, q));
+          },
+          q_lo, q_hi, settings.golden_iterations, std::log(grid[at_k]), J);
+      shape[k] = std::exp(log_q);
+      J = J_q;
+    }
+    return std::make_pair(at(primary, shape), J);
   };
 
   auto [choice, J] = search(Choice{}, {Joint::Hip, Joint::Knee});
@@ -228,9 +298,9 @@ TuneResult tuneGains(const std::vector<TuneCondition>& conditions, const TuneSet
   }
 
   result.primary = choice.primary;
-  result.input_gain_scale = choice.scale;
+  nameShape(kind, choice.shape, result);
   result.objective = J;
-  for (Joint j : kJoints) result.gains[j] = withChoice(scenario.controller.gains[j], kind, choice.primary[j], choice.scale[j]);
+  for (Joint j : kJoints) result.gains[j] = withChoice(scenario.controller.gains[j], kind, choice.primary[j], choice.shape[j]);
   const Evaluator::Run& chosen = evaluator.run(choice);
   result.rmse_deg = chosen.rmse_deg.front();
   result.chattering_kPa_per_s = chosen.chattering.front();

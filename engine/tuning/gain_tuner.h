@@ -7,30 +7,48 @@
 
 namespace rehab {
 
-// One gain-selection procedure for every sliding-mode controller kind (fair
-// comparisons), run on the scenario's own plant (subject, set-up, load, gait,
-// valves): the gains Table 1 does not give, per joint j,
-//   primary p_j = c1 = c2 (BSMC) or k_s [1/s] (SMC),   s_j = input_gain_scale,
-// chosen by minimising the stated objective
-//   J(p, s) = mean over the joints of RMSE [deg] + w * chattering [kPa/s]
-//   J_robust(p, s) = max(J(p, s), J(m p, s))   (m = margin_factor, both p_j)
+// One gain-selection procedure for every controller kind (fair comparisons),
+// run on the scenario's own plant (subject, set-up, load, gait, valves). Per
+// joint j it chooses a primary gain p_j and the controller's shape q_j (one
+// or two numbers, the table below), by minimising the stated objective
+//   J(p, q) = mean over the joints of RMSE [deg] + w * chattering [kPa/s]
+//   J_robust(p, q) = max(J(p, q), J(m p, q))   (m = margin_factor, both p_j)
 // so that a point whose slightly more aggressive neighbour limit-cycles is not
 // chosen. Each J is a closed-loop run of `cycles` gait cycles; a diverging run
-// counts as +infinity. Steps, all bounded and deterministic:
-//   1. shared gains (p_hip = p_knee, s_hip = s_knee): a grid of p on
-//      `grid_points` log-spaced values over [p_min, p_max] x s in
-//      {0.5, 0.7, 1, 1.4, 2};
+// counts as +infinity. Per kind:
+//   kind  primary p (log grid, bounds)        shape q (its log grid)
+//   bsmc  c1 = c2 [-], 0.02 .. 0.5            input_gain_scale s in {0.5, 0.7, 1, 1.4, 2}
+//   smc   k_s [1/s], 5 .. 400                 input_gain_scale s in {0.5, 0.7, 1, 1.4, 2}
+//   pid   kp [Pa/rad], 1e5 .. 5e7             derivative time T_d = kd / kp [s] in
+//                                               {6.25, 12.5, 25, 50, 100} ms, then
+//                                             integral rate 1/T_i = ki / kp [1/s] in
+//                                               {0.5, 1, 2, 4, 8}
+// The primary gain is the loop's gain and the shape what it does not scale:
+// m p is the sliding-mode laws' more aggressive reaching, and for PID (which
+// has no model, hence no input gain scale) the whole law times m at the same
+// T_d and T_i, the classical gain margin. PID's ranges: kp from 0.1 to 50
+// MPa/rad, i.e. 1.7 to 870 kPa per degree of error against a 600 kPa supply;
+// its shape grids are centred on the ratios of the hand grid the engine's
+// PID gains came from before this procedure (kd / kp = 50 kPa s/rad / 2 MPa/rad
+// = 25 ms, ki / kp = 2 /s) and span a factor 16 each, enough to hold the
+// valves' 50 ms lag and 10 ms dead time inside the T_d grid. No literature
+// source for these ranges: they are search bounds, and a choice on a bound
+// says the bound was too narrow. Steps, all bounded and deterministic:
+//   1. shared gains (p_hip = p_knee, q_hip = q_knee): a grid of p on
+//      `grid_points` log-spaced values over its bounds x every combination
+//      of the shape's grid values (5 for bsmc and smc, 5 x 5 for pid);
 //   2. golden-section search on log p between the grid neighbours of the best
-//      point, at its s (`golden_iterations` steps);
-//   3. the same on log s between its grid neighbours, at that p;
+//      point, at its q (`golden_iterations` steps);
+//   3. the same on the log of each shape number in turn (s; T_d then 1/T_i)
+//      between its grid neighbours, at the p and shape numbers found so far;
 //   4. per joint (`joint_rounds` rounds, 0 = shared gains only), coordinate
 //      descent: for the hip, then the knee, the other joint's gains held,
-//      the same grid in (p_j, s_j), then steps 2 and 3 on p_j and s_j; a
+//      the same grid in (p_j, q_j), then steps 2 and 3 on p_j and q_j; a
 //      joint's gains change only if J_robust falls (so the result is never
 //      worse than the shared choice).
 // Other gains (rho, alpha, beta, gamma, phi) stay as the scenario gives them.
 // Over several conditions (TuneCondition: the same scenario at other gait
-// frequencies, subjects, loads, each with its own reference), J(p, s) is the
+// frequencies, subjects, loads, each with its own reference), J(p, q) is the
 // mean of the conditions' J, and a run diverging in any condition makes it
 // +infinity: one set of gains good across the conditions, not at one.
 struct TuneSettings {
@@ -42,9 +60,13 @@ struct TuneSettings {
   int joint_rounds = 0;  // rounds of step 4 (per-joint gains); 0 = one gain pair for both joints
 };
 
+// The shape numbers of a choice by name: input_gain_scale for bsmc and smc,
+// derivative_time_s and integral_rate_per_s for pid; the others are 0.
 struct TuneEvaluation {
   PerJoint<double> primary{0.0, 0.0};
   PerJoint<double> input_gain_scale{0.0, 0.0};
+  PerJoint<double> derivative_time_s{0.0, 0.0};    // T_d = kd / kp
+  PerJoint<double> integral_rate_per_s{0.0, 0.0};  // 1/T_i = ki / kp
   double objective = 0.0;  // J(p, s), +inf when the run diverged
 };
 
@@ -56,9 +78,11 @@ struct TuneCondition {
 
 struct TuneResult {
   ControllerKind kind = ControllerKind::Bsmc;
-  PerJoint<ControllerGains> gains;  // the scenario's gains with p_j and s_j chosen
+  PerJoint<ControllerGains> gains;  // the scenario's gains with p_j and q_j chosen
   PerJoint<double> primary{0.0, 0.0};
-  PerJoint<double> input_gain_scale{0.0, 0.0};
+  PerJoint<double> input_gain_scale{0.0, 0.0};     // bsmc, smc; 0 for pid
+  PerJoint<double> derivative_time_s{0.0, 0.0};    // pid; 0 for bsmc, smc
+  PerJoint<double> integral_rate_per_s{0.0, 0.0};  // pid; 0 for bsmc, smc
   double objective = 0.0;           // J_robust at the choice
   double shared_objective = 0.0;    // J_robust at the shared choice of steps 1-3
   PerJoint<double> rmse_deg{0.0, 0.0};              // at the choice, the first condition
@@ -69,14 +93,23 @@ struct TuneResult {
 };
 
 // The primary gain's name and search bounds for a kind ("c1 = c2" 0.02..0.5,
-// "k_s" 5..400 1/s). Throws std::invalid_argument for PID (its three gains are
-// not a sliding-mode controller's).
+// "k_s" 5..400 1/s, "kp" 1e5..5e7 Pa/rad).
 struct PrimaryGain {
   const char* name;
   double min;
   double max;
 };
 PrimaryGain primaryGain(ControllerKind kind);
+
+// One number of a kind's shape: its name and grid (ascending, positive; the
+// search stays within the grid's ends).
+struct ShapeGain {
+  const char* name;
+  std::vector<double> grid;
+};
+// The shape of a kind, in search order: {input_gain_scale} for bsmc and smc,
+// {T_d [s], 1/T_i [1/s]} for pid.
+std::vector<ShapeGain> shapeGains(ControllerKind kind);
 
 TuneResult tuneGains(const Scenario& scenario, const Reference& reference, const TuneSettings& settings = {});
 // The same over several conditions (at least one; the first gives the
