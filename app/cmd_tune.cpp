@@ -24,7 +24,7 @@ struct TuneOptions {
   ScenarioOptions scenario;
   std::vector<std::string> across;  // --across gait.frequency=0.2Hz,0.5Hz: tune over every combination
   std::string output;               // folder for tuned_gains.rehab; empty: print only
-  TuneSettings settings;            // --joint-rounds
+  TuneSettings settings;            // --joint-rounds, --run-cycles, --chattering-weight, --margin
 };
 
 // The --set lists of the conditions: the product of the --across values, in
@@ -175,6 +175,10 @@ void addTuneCommand(CLI::App& root, Action& action) {
   sub->add_option("--joint-rounds", options->settings.joint_rounds,
                   "Rounds of per-joint coordinate descent after the shared gains (0 = one gain pair for both joints)")
       ->check(CLI::Range(0, 10));
+  sub->add_option("--run-cycles", options->settings.cycles,
+                  "Gait cycles of each closed-loop run of the search (default 1; the scenario's own length and "
+                  "--cycles are not used by the search)")
+      ->check(CLI::Range(0.1, 100.0));
   sub->add_option("--chattering-weight", options->settings.chattering_weight_deg_per_kPa_s,
                   "w of the objective, deg per kPa/s of chattering (default 0.002)")
       ->check(CLI::Range(0.0, 1.0));
@@ -192,6 +196,11 @@ void addTuneCommand(CLI::App& root, Action& action) {
     }
     std::ostringstream number;
     number.precision(6);
+    if (options->settings.cycles != TuneSettings{}.cycles) {
+      number << options->settings.cycles;
+      command += " --run-cycles " + number.str();
+      number.str("");
+    }
     if (options->settings.chattering_weight_deg_per_kPa_s != TuneSettings{}.chattering_weight_deg_per_kPa_s) {
       number << options->settings.chattering_weight_deg_per_kPa_s;
       command += " --chattering-weight " + number.str();

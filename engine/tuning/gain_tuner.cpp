@@ -183,8 +183,8 @@ std::vector<ShapeGain> shapeGains(ControllerKind kind) {
     case ControllerKind::Bsmc:
     case ControllerKind::Smc: return {{"input_gain_scale", {0.5, 0.7, 1.0, 1.4, 2.0}}};
     case ControllerKind::Pid:
-      return {{"T_d = kd / kp [s]", {0.00625, 0.0125, 0.025, 0.05, 0.1}},
-              {"1/T_i = ki / kp [1/s]", {0.5, 1.0, 2.0, 4.0, 8.0}}};
+      return {{"T_d = kd / kp [s]", {0.00625, 0.0125, 0.025, 0.05, 0.1, 0.2, 0.4}},
+              {"1/T_i = ki / kp [1/s]", {0.5, 2.0, 8.0, 32.0, 128.0}}};
   }
   throw std::invalid_argument("tune: unknown controller kind");
 }

@@ -20,23 +20,27 @@ namespace rehab {
 //   bsmc  c1 = c2 [-], 0.02 .. 0.5            input_gain_scale s in {0.5, 0.7, 1, 1.4, 2}
 //   smc   k_s [1/s], 5 .. 400                 input_gain_scale s in {0.5, 0.7, 1, 1.4, 2}
 //   pid   kp [Pa/rad], 1e5 .. 5e7             derivative time T_d = kd / kp [s] in
-//                                               {6.25, 12.5, 25, 50, 100} ms, then
+//                                               {6.25, 12.5, 25, 50, 100, 200, 400} ms, then
 //                                             integral rate 1/T_i = ki / kp [1/s] in
-//                                               {0.5, 1, 2, 4, 8}
+//                                               {0.5, 2, 8, 32, 128}
 // The primary gain is the loop's gain and the shape what it does not scale:
 // m p is the sliding-mode laws' more aggressive reaching, and for PID (which
 // has no model, hence no input gain scale) the whole law times m at the same
 // T_d and T_i, the classical gain margin. PID's ranges: kp from 0.1 to 50
 // MPa/rad, i.e. 1.7 to 870 kPa per degree of error against a 600 kPa supply;
-// its shape grids are centred on the ratios of the hand grid the engine's
-// PID gains came from before this procedure (kd / kp = 50 kPa s/rad / 2 MPa/rad
-// = 25 ms, ki / kp = 2 /s) and span a factor 16 each, enough to hold the
-// valves' 50 ms lag and 10 ms dead time inside the T_d grid. No literature
-// source for these ranges: they are search bounds, and a choice on a bound
+// its shape grids start from the ratios of the hand grid the engine's PID
+// gains came from before this procedure (kd / kp = 50 kPa s/rad / 2 MPa/rad
+// = 25 ms, ki / kp = 2 /s): T_d in factors of 2, from a quarter of it up to
+// 16 times (past the valves' 50 ms lag and 10 ms dead time), 1/T_i in
+// factors of 4 from a quarter up to 64 times. They were widened upwards
+// because narrower grids (T_d to 100 ms, 1/T_i to 8 then 32 /s) chose their
+// top values on the default scenario, whose choices let the integral term
+// dominate at the gait frequency (ki / (2 pi 0.2 Hz) is 26 times kp on the
+// bench, 6 times worn). No literature source for these ranges: they are search bounds, and a choice on a bound
 // says the bound was too narrow. Steps, all bounded and deterministic:
 //   1. shared gains (p_hip = p_knee, q_hip = q_knee): a grid of p on
 //      `grid_points` log-spaced values over its bounds x every combination
-//      of the shape's grid values (5 for bsmc and smc, 5 x 5 for pid);
+//      of the shape's grid values (5 for bsmc and smc, 7 x 5 for pid);
 //   2. golden-section search on log p between the grid neighbours of the best
 //      point, at its q (`golden_iterations` steps);
 //   3. the same on the log of each shape number in turn (s; T_d then 1/T_i)

@@ -159,11 +159,122 @@ TEST(GainTuner, PerJointRoundsAreNoWorseThanTheSharedGains) {
   EXPECT_GE(a.objective, nominal);
 }
 
-TEST(GainTuner, PidIsNotTuned) {
+// PID by the same procedure: primary kp on its log grid, shape (T_d, 1/T_i)
+// on its grids in place of input_gain_scale; kd = T_d kp, ki = kp / T_i.
+// Deterministic, bounded, no worse than any grid point, and its objective is
+// J_robust: the margin run scales the whole law (kp, ki, kd) by m.
+TEST(GainTuner, PidIsTunedByTheSameProcedure) {
   Scenario s;
   s.controller.kind = ControllerKind::Pid;
+  s.controller.gains = {defaultGains(ControllerKind::Pid), defaultGains(ControllerKind::Pid)};
   const AnalyticReference reference(s.gait);
-  EXPECT_THROW(tuneGains(s, reference, quickSettings()), std::invalid_argument);
+  const TuneResult a = tuneGains(s, reference, quickSettings());
+  const TuneResult b = tuneGains(s, reference, quickSettings());
+  EXPECT_EQ(a.kind, ControllerKind::Pid);
+  EXPECT_EQ(a.primary.hip, b.primary.hip);
+  EXPECT_EQ(a.derivative_time_s.hip, b.derivative_time_s.hip);
+  EXPECT_EQ(a.integral_rate_per_s.knee, b.integral_rate_per_s.knee);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(a.evaluations.size(), b.evaluations.size());
+  EXPECT_EQ(a.primary.hip, a.primary.knee);
+  EXPECT_EQ(a.derivative_time_s.hip, a.derivative_time_s.knee);
+  EXPECT_EQ(a.integral_rate_per_s.hip, a.integral_rate_per_s.knee);
+  ASSERT_TRUE(std::isfinite(a.objective));
+  EXPECT_EQ(a.input_gain_scale.hip, 0.0);  // not a PID gain
+
+  const PrimaryGain range = primaryGain(ControllerKind::Pid);
+  EXPECT_STREQ(range.name, "kp");
+  EXPECT_EQ(range.min, 1.0e5);
+  EXPECT_EQ(range.max, 5.0e7);
+  const std::vector<ShapeGain> shape = shapeGains(ControllerKind::Pid);
+  ASSERT_EQ(shape.size(), 2u);
+  const std::vector<double>& td = shape[0].grid;
+  const std::vector<double>& ti = shape[1].grid;
+  EXPECT_GE(a.primary.hip, range.min * (1 - 1e-12));
+  EXPECT_LE(a.primary.hip, range.max * (1 + 1e-12));
+  EXPECT_GE(a.derivative_time_s.hip, td.front() * (1 - 1e-12));
+  EXPECT_LE(a.derivative_time_s.hip, td.back() * (1 + 1e-12));
+  EXPECT_GE(a.integral_rate_per_s.hip, ti.front() * (1 - 1e-12));
+  EXPECT_LE(a.integral_rate_per_s.hip, ti.back() * (1 + 1e-12));
+  // 3 kp x the shape's grid, each with its margin neighbour, plus 3 x (2 + 2)
+  // golden steps with theirs, at most.
+  const std::size_t grid = 3u * td.size() * ti.size();
+  EXPECT_LE(a.evaluations.size(), 2u * (grid + 12u));
+  EXPECT_GE(a.evaluations.size(), 2u * grid);
+
+  // No worse than any grid point's robust objective.
+  for (int i = 0; i < 3; ++i) {
+    const double p = range.min * std::pow(range.max / range.min, i / 2.0);
+    for (double d : td) {
+      for (double r : ti) {
+        double nominal = -1.0, margin = -1.0;
+        for (const TuneEvaluation& e : a.evaluations) {
+          if (e.derivative_time_s.hip != d || e.integral_rate_per_s.hip != r) continue;
+          if (std::abs(e.primary.hip - p) < 1e-12 * p) nominal = e.objective;
+          if (std::abs(e.primary.hip - 1.25 * p) < 1e-12 * p) margin = e.objective;
+        }
+        ASSERT_GE(nominal, 0.0) << "grid point not evaluated: kp " << p << " T_d " << d << " 1/T_i " << r;
+        ASSERT_GE(margin, 0.0) << "margin point not evaluated: kp " << p << " T_d " << d << " 1/T_i " << r;
+        EXPECT_LE(a.objective, std::max(nominal, margin)) << "kp " << p << " T_d " << d << " 1/T_i " << r;
+      }
+    }
+  }
+  // The margin is respected: the choice's objective is the larger of its run
+  // and its run at 1.25 kp, same T_d and T_i (ki and kd scaled alike).
+  // (A shape number the golden section did not move is exp(log(grid value)),
+  // which may differ from the grid value in the last bit: matched to 1e-12.)
+  auto same = [](double x, double y) { return std::abs(x - y) <= 1e-12 * std::abs(y); };
+  double nominal = -1.0, margin = -1.0;
+  for (const TuneEvaluation& e : a.evaluations) {
+    if (!same(e.derivative_time_s.hip, a.derivative_time_s.hip) ||
+        !same(e.integral_rate_per_s.hip, a.integral_rate_per_s.hip)) {
+      continue;
+    }
+    if (nominal < 0.0 && same(e.primary.hip, a.primary.hip)) nominal = e.objective;
+    if (margin < 0.0 && same(e.primary.hip, 1.25 * a.primary.hip)) margin = e.objective;
+  }
+  ASSERT_GE(nominal, 0.0);
+  ASSERT_GE(margin, 0.0);
+  EXPECT_NEAR(a.objective, std::max(nominal, margin), 1e-9 * a.objective);
+  // The gains carry the choice as kp, kd = T_d kp, ki = kp / T_i, and keep the rest.
+  for (Joint j : kJoints) {
+    EXPECT_EQ(a.gains[j].kp_Pa_per_rad, a.primary[j]) << name(j);
+    EXPECT_DOUBLE_EQ(a.gains[j].kd_Pa_s_per_rad, a.derivative_time_s[j] * a.primary[j]) << name(j);
+    EXPECT_DOUBLE_EQ(a.gains[j].ki_Pa_per_rad_s, a.integral_rate_per_s[j] * a.primary[j]) << name(j);
+    EXPECT_EQ(a.gains[j].input_gain_scale, s.controller.gains[j].input_gain_scale) << name(j);
+  }
+}
+
+// PID's per-joint rounds: never worse than its shared gains, each joint's
+// three gains within the bounds.
+TEST(GainTuner, PidPerJointRoundsAreNoWorseThanTheSharedGains) {
+  Scenario s;
+  s.controller.kind = ControllerKind::Pid;
+  s.controller.gains = {defaultGains(ControllerKind::Pid), defaultGains(ControllerKind::Pid)};
+  const AnalyticReference reference(s.gait);
+  TuneSettings settings = quickSettings();
+  const TuneResult shared = tuneGains(s, reference, settings);
+  settings.joint_rounds = 1;
+  const TuneResult a = tuneGains(s, reference, settings);
+  EXPECT_EQ(a.shared_objective, shared.objective);
+  EXPECT_LE(a.objective, a.shared_objective);
+  const PrimaryGain range = primaryGain(ControllerKind::Pid);
+  const std::vector<ShapeGain> shape = shapeGains(ControllerKind::Pid);
+  for (Joint j : kJoints) {
+    EXPECT_GE(a.primary[j], range.min * (1 - 1e-12)) << name(j);
+    EXPECT_LE(a.primary[j], range.max * (1 + 1e-12)) << name(j);
+    EXPECT_GE(a.derivative_time_s[j], shape[0].grid.front() * (1 - 1e-12)) << name(j);
+    EXPECT_LE(a.derivative_time_s[j], shape[0].grid.back() * (1 + 1e-12)) << name(j);
+    EXPECT_GE(a.integral_rate_per_s[j], shape[1].grid.front() * (1 - 1e-12)) << name(j);
+    EXPECT_LE(a.integral_rate_per_s[j], shape[1].grid.back() * (1 + 1e-12)) << name(j);
+  }
+  // In the hip's search the knee keeps the shared shape.
+  const std::size_t first = shared.evaluations.size();
+  ASSERT_GT(a.evaluations.size(), first);
+  for (std::size_t i = first; i < first + 10; ++i) {
+    EXPECT_EQ(a.evaluations[i].derivative_time_s.knee, shared.derivative_time_s.knee) << i;
+    EXPECT_EQ(a.evaluations[i].integral_rate_per_s.knee, shared.integral_rate_per_s.knee) << i;
+  }
 }
 
 }  // namespace
