@@ -1,5 +1,5 @@
 // `rehabsim tune` on one scenario: the default scenario (0.2 Hz, no load,
-// fitted reference), bench and worn, BSMC and SMC. The issue asks for under
+// fitted reference), bench and worn, BSMC, SMC and PID. The issue asks for under
 // 60 s on 2 cores; the tuner is serial (one closed-loop run at a time).
 #include <benchmark/benchmark.h>
 
@@ -11,7 +11,8 @@ namespace {
 
 void BM_Tune(benchmark::State& state) {
   Scenario scenario;
-  scenario.controller.kind = state.range(0) == 0 ? ControllerKind::Bsmc : ControllerKind::Smc;
+  const ControllerKind kinds[] = {ControllerKind::Bsmc, ControllerKind::Smc, ControllerKind::Pid};
+  scenario.controller.kind = kinds[state.range(0)];
   scenario.exoskeleton.setup = state.range(1) == 0 ? Setup::Bench : Setup::Worn;
   const ControllerGains g = defaultGains(scenario.controller.kind, scenario.exoskeleton.setup);
   scenario.controller.gains = {g, g};
@@ -29,8 +30,8 @@ void BM_Tune(benchmark::State& state) {
   state.counters["closed_loop_runs"] = static_cast<double>(runs);
 }
 BENCHMARK(BM_Tune)
-    ->ArgsProduct({{0, 1}, {0, 1}})
-    ->ArgNames({"smc", "worn"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgNames({"kind", "worn"})  // kind 0 bsmc, 1 smc, 2 pid
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();

@@ -84,12 +84,31 @@ ControllerGains defaultGains(ControllerKind kind, Setup setup, ValveCompensation
       g.input_gain_scale = predicted ? 0.6516 : worn ? 0.5752 : 0.6673;
       break;
     case ControllerKind::Pid:
-      // Not in the paper, and unchanged by the set-up: a grid over kp {0.5,
-      // 1, 2, 4} MPa/rad x ki {0, 1, 4} MPa/(rad s) x kd {0, 20, 50, 100}
-      // kPa s/rad on the bench (mean RMSE 1.6 deg, worst |e| 3.4 deg).
-      g.kp_Pa_per_rad = 2.0e6;
-      g.ki_Pa_per_rad_s = 4.0e6;
-      g.kd_Pa_s_per_rad = 5.0e4;
+      // Not in the paper: kp, ki, kd are the output of the same procedure
+      // (`rehabsim tune`, engine/tuning/gain_tuner.h: primary kp, shape T_d =
+      // kd / kp and 1/T_i = ki / kp; the same objective and margin as above)
+      // on the default scenario, printed to 4 significant digits, with
+      // 3-cycle runs (--run-cycles 3) where BSMC and SMC used 1: the 1-cycle
+      // worn choice (kp 1195 kPa/rad, T_d 64.2 ms, 1/T_i 8 /s; 0.794 / 1.307
+      // deg in its 1-cycle run) grows a slow oscillation that saturates the
+      // knee in the third cycle (default scenario, 3 cycles: 7.67 / 10.47 deg),
+      // which a 1-cycle run cannot see. Produced by, at the commit that set them:
+      //   bench PID  `rehabsim tune --controller pid --run-cycles 3`
+      //              kp = 1195 kPa/rad, T_d = 96.21 ms, 1/T_i = 34.57 /s: ki = 4.131e4
+      //              kPa/(rad s), kd = 115 kPa s/rad (0.146 / 0.216 deg, 82 / 117 kPa/s)
+      //   worn PID   `rehabsim tune --controller pid --set exoskeleton.setup=worn --run-cycles 3`
+      //              kp = 1277 kPa/rad, T_d = 74.93 ms, 1/T_i = 8.147 /s: ki = 1.04e4
+      //              kPa/(rad s), kd = 95.67 kPa s/rad (0.743 / 1.225 deg, 117 / 171 kPa/s)
+      // (the tuner's 3-cycle runs, hip / knee RMSE and chattering; 6 cycles,
+      // --engine fast: bench 0.173 / 0.221 deg, worn 0.848 / 1.247 deg). PID
+      // ignores the valve predictor, so its worn gains hold with it on.
+      // Before: a hand grid on the bench (kp {0.5, 1, 2, 4} MPa/rad x ki {0,
+      // 1, 4} MPa/(rad s) x kd {0, 20, 50, 100} kPa s/rad) chose kp 2, ki 4,
+      // kd 0.05 for both set-ups: default scenario (3 cycles) bench 1.361 /
+      // 1.353 deg, 661 / 362 kPa/s, worn 11.28 / 17.82 deg, 194 / 106 kPa/s.
+      g.kp_Pa_per_rad = worn ? 1.277e6 : 1.195e6;
+      g.ki_Pa_per_rad_s = worn ? 1.040e7 : 4.131e7;
+      g.kd_Pa_s_per_rad = worn ? 9.567e4 : 1.150e5;
       break;
   }
   return g;
