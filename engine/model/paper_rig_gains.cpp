@@ -43,7 +43,7 @@ ControllerGains paperRigGains(ControllerKind kind, RigPlane plane) {
       g.input_gain_scale = vertical ? 0.5686 : 0.5835;
       break;
     case ControllerKind::Pid:
-      break;  // not tuned on the rig: the default exoskeleton's grid result
+      break;  // not tuned on the rig: the default exoskeleton's bench gains
   }
   return g;
 }
