@@ -60,7 +60,7 @@ void nameShape(ControllerKind kind, const PerJoint<std::array<double, kMaxShape>
   }
 }
 
-// Closed-loop runs of the conditions, memoised by (p, s).
+// Closed-loop runs of the conditions, memoised by (p, q).
 class Evaluator {
  public:
   Evaluator(const std::vector<TuneCondition>& conditions, const TuneSettings& settings, TuneResult& out)
