@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -56,6 +57,23 @@ struct Case {
   double frequency_Hz;
 };
 
+std::string caseName(const ::testing::TestParamInfo<Case>& info) {
+  return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
+}
+
+std::string cellName(const Case& c, double mass_kg, Joint j) {
+  return std::string(name(c.kind)) + " " + std::to_string(c.frequency_Hz) + " Hz " +
+         std::to_string(static_cast<int>(mass_kg)) + " kg " + name(j);
+}
+
+// worn.joint[j] within `band` of bench.joint[j], RMSE and chattering.
+void expectWithinBand(const std::string& what, const JointMetrics& w, const JointMetrics& b, const Band& band) {
+  EXPECT_LE(w.rmse_deg, band.rmse_ratio * b.rmse_deg) << what << ": worn " << w.rmse_deg << " bench " << b.rmse_deg;
+  EXPECT_LE(w.chattering_kPa_per_s, band.chattering_ratio * b.chattering_kPa_per_s)
+      << what << ": worn " << w.chattering_kPa_per_s << " bench " << b.chattering_kPa_per_s;
+  printRatios(what, w, b);
+}
+
 class WornTracking : public ::testing::TestWithParam<Case> {};
 
 // The RMSE ratio worn / bench where 1.5 is out of reach, measured with the
@@ -93,14 +111,7 @@ TEST_P(WornTracking, WithinTheBandsOfTheBench) {
       Band band;
       const double measured = measuredRmseBand(c.kind, c.frequency_Hz, mass_kg, j);
       if (measured > 0.0) band.rmse_ratio = measured;
-      const JointMetrics& w = worn.joint[j];
-      const JointMetrics& b = bench.joint[j];
-      const std::string what = std::string(name(c.kind)) + " " + std::to_string(c.frequency_Hz) + " Hz " +
-                               std::to_string(static_cast<int>(mass_kg)) + " kg " + name(j);
-      EXPECT_LE(w.rmse_deg, band.rmse_ratio * b.rmse_deg) << what << ": worn " << w.rmse_deg << " bench " << b.rmse_deg;
-      EXPECT_LE(w.chattering_kPa_per_s, band.chattering_ratio * b.chattering_kPa_per_s)
-          << what << ": worn " << w.chattering_kPa_per_s << " bench " << b.chattering_kPa_per_s;
-      printRatios(what, w, b);
+      expectWithinBand(cellName(c, mass_kg, j), worn.joint[j], bench.joint[j], band);
     }
   }
 }
@@ -108,9 +119,7 @@ TEST_P(WornTracking, WithinTheBandsOfTheBench) {
 INSTANTIATE_TEST_SUITE_P(Defaults, WornTracking,
                          ::testing::Values(Case{ControllerKind::Bsmc, 0.2}, Case{ControllerKind::Bsmc, 0.5},
                                            Case{ControllerKind::Smc, 0.2}, Case{ControllerKind::Smc, 0.5}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
-                         });
+                         caseName);
 
 // Issue 9's band with the valve-aware extension (controller.valve_compensation
 // = predictor, engine/control/dead_time_predictor.h): the worn leg with the
@@ -124,12 +133,15 @@ INSTANTIATE_TEST_SUITE_P(Defaults, WornTracking,
 // 2.06 x): SmcWithThePredictorMissesTheBandOnlyByItsStart below.
 // Also printed, not asserted: the same worn run against a bench with the
 // predictor too (BSMC up to 1.78 x RMSE, 1.99 x chattering).
-Scenario withPredictor(Scenario s) {
-  s.controller.valve_compensation = {ValveCompensation::Predictor, ValveCompensation::Predictor};
-  const ControllerGains g = defaultGains(s.controller.kind, s.exoskeleton.setup, ValveCompensation::Predictor);
+// The scenario with `compensation` on both joints and the gains the engine
+// takes for it (defaultGains(kind, setup, compensation)).
+Scenario withCompensation(Scenario s, ValveCompensation compensation) {
+  s.controller.valve_compensation = {compensation, compensation};
+  const ControllerGains g = defaultGains(s.controller.kind, s.exoskeleton.setup, compensation);
   s.controller.gains = {g, g};
   return s;
 }
+Scenario withPredictor(Scenario s) { return withCompensation(std::move(s), ValveCompensation::Predictor); }
 
 Scenario fastTracking(ControllerKind kind, Setup setup, double frequency_Hz, double mass_kg) {
   Scenario s = trackingScenario(kind, setup, frequency_Hz, mass_kg);
@@ -147,25 +159,16 @@ TEST_P(ValvePredictorBand, WornWithItWithinThePlainBandsOfTheBench) {
   for (double mass_kg : {60.0, 90.0}) {
     const RunMetrics worn = track(withPredictor(fastTracking(c.kind, Setup::Worn, c.frequency_Hz, mass_kg)));
     for (Joint j : kJoints) {
-      const Band band;
-      const JointMetrics& w = worn.joint[j];
-      const JointMetrics& b = bench.joint[j];
-      const std::string what = std::string(name(c.kind)) + " " + std::to_string(c.frequency_Hz) + " Hz " +
-                               std::to_string(static_cast<int>(mass_kg)) + " kg " + name(j) + ", worn with the predictor";
-      EXPECT_LE(w.rmse_deg, band.rmse_ratio * b.rmse_deg) << what << ": worn " << w.rmse_deg << " bench " << b.rmse_deg;
-      EXPECT_LE(w.chattering_kPa_per_s, band.chattering_ratio * b.chattering_kPa_per_s)
-          << what << ": worn " << w.chattering_kPa_per_s << " bench " << b.chattering_kPa_per_s;
-      printRatios(what + " / bench default", w, b);
-      printRatios(what + " / bench with it", w, bench_predicted.joint[j]);
+      const std::string what = cellName(c, mass_kg, j) + ", worn with the predictor";
+      expectWithinBand(what + " / bench default", worn.joint[j], bench.joint[j], Band{});
+      printRatios(what + " / bench with it", worn.joint[j], bench_predicted.joint[j]);
     }
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(WithTheValvePredictor, ValvePredictorBand,
                          ::testing::Values(Case{ControllerKind::Bsmc, 0.2}, Case{ControllerKind::Bsmc, 0.5}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
-                         });
+                         caseName);
 
 // Issue 9's band with the predictor and the drift lead
 // (controller.valve_compensation = predictor_lead, engine/control/valve_lead.h:
@@ -177,12 +180,7 @@ INSTANTIATE_TEST_SUITE_P(WithTheValvePredictor, ValvePredictorBand,
 // (0.5 Hz hip, 60 kg), chattering 1.63 x (0.5 Hz hip, 90 kg); SMC RMSE 1.35 x
 // (0.5 Hz hip, 60 kg), chattering 1.69 x (0.2 Hz knee, 90 kg); with the
 // predictor alone SMC's 0.5 Hz hip is at 1.52-1.61 x (below).
-Scenario withLead(Scenario s) {
-  s.controller.valve_compensation = {ValveCompensation::PredictorLead, ValveCompensation::PredictorLead};
-  const ControllerGains g = defaultGains(s.controller.kind, s.exoskeleton.setup, ValveCompensation::PredictorLead);
-  s.controller.gains = {g, g};
-  return s;
-}
+Scenario withLead(Scenario s) { return withCompensation(std::move(s), ValveCompensation::PredictorLead); }
 
 class ValveLeadBand : public ::testing::TestWithParam<Case> {};
 
@@ -192,16 +190,8 @@ TEST_P(ValveLeadBand, WornWithItWithinThePlainBandsOfTheBench) {
   for (double mass_kg : {60.0, 70.0, 90.0}) {
     const RunMetrics worn = track(withLead(fastTracking(c.kind, Setup::Worn, c.frequency_Hz, mass_kg)));
     for (Joint j : kJoints) {
-      const Band band;
-      const JointMetrics& w = worn.joint[j];
-      const JointMetrics& b = bench.joint[j];
-      const std::string what = std::string(name(c.kind)) + " " + std::to_string(c.frequency_Hz) + " Hz " +
-                               std::to_string(static_cast<int>(mass_kg)) + " kg " + name(j) +
-                               ", worn with predictor_lead / bench default";
-      EXPECT_LE(w.rmse_deg, band.rmse_ratio * b.rmse_deg) << what << ": worn " << w.rmse_deg << " bench " << b.rmse_deg;
-      EXPECT_LE(w.chattering_kPa_per_s, band.chattering_ratio * b.chattering_kPa_per_s)
-          << what << ": worn " << w.chattering_kPa_per_s << " bench " << b.chattering_kPa_per_s;
-      printRatios(what, w, b);
+      expectWithinBand(cellName(c, mass_kg, j) + ", worn with predictor_lead / bench default", worn.joint[j],
+                       bench.joint[j], Band{});
     }
   }
 }
@@ -209,9 +199,7 @@ TEST_P(ValveLeadBand, WornWithItWithinThePlainBandsOfTheBench) {
 INSTANTIATE_TEST_SUITE_P(WithTheValveLead, ValveLeadBand,
                          ::testing::Values(Case{ControllerKind::Bsmc, 0.2}, Case{ControllerKind::Bsmc, 0.5},
                                            Case{ControllerKind::Smc, 0.2}, Case{ControllerKind::Smc, 0.5}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(name(info.param.kind)) + (info.param.frequency_Hz < 0.3 ? "_02Hz" : "_05Hz");
-                         });
+                         caseName);
 
 // Why SMC with the predictor misses the band: its start, not its tracking.
 // The leg starts at rest while the reference moves (knee 47 deg/s at t = 0).
