@@ -14,6 +14,7 @@
 #include "app/reference_stage.h"
 #include "app/scenario_options.h"
 #include "engine/tuning/gain_tuner.h"
+#include "engine/tuning/search_bounds.h"
 #include "io/staged_output.h"
 
 namespace rehab::app {
@@ -135,6 +136,14 @@ int runTune(const TuneOptions& o, const std::string& command) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::string text = fragment(scenario, result, o.settings, command);
+  // A choice at an end of its search range is a bound, not an optimum: said
+  // on stderr and in the fragment, where it travels with the gains.
+  std::string bound_notes;
+  for (const std::string& line : choicesAtSearchBounds(result)) {
+    std::cerr << "rehabsim tune: warning: " << line << "\n";
+    bound_notes += "# warning: " + line + "\n";
+  }
+  text = bound_notes + text;
   if (scenarios.size() > 1) {
     std::ostringstream table;
     table.precision(4);
