@@ -30,6 +30,15 @@ std::string deg(double rad) {
   return t.str();
 }
 
+// The pressure a valve delivers for a set-point under an output cap (the
+// measured supply, or the supply less the regulator's margin): the set-point
+// within [P_min, min(P_max, cap)], the cap never below P_min (a lost supply
+// leaves the valve at its minimum).
+double deliverable_Pa(const ValveParameters& v, double setpoint_Pa, double cap_Pa) {
+  const double highest_Pa = std::max(v.min_pressure_Pa, std::min(v.max_pressure_Pa, cap_Pa));
+  return std::clamp(setpoint_Pa, v.min_pressure_Pa, highest_Pa);
+}
+
 }  // namespace
 
 PerJoint<AngleRange> safetyLimits(const SafetySettings& s, const PerJoint<AngleRange>& reference_range) {
@@ -210,10 +219,15 @@ double SafetySupervisor::nearestToZero(const EstimateSpread& s) { return s.lowes
 // its detections read as before.
 std::string SafetySupervisor::spreadText(const EstimateSpread& s, const std::string& unit) const {
   if (hypotheses_.size() < 2) return "";
+  return " under every muscle set (" + spreadRange(s, unit) + ")";
+}
+
+// "lowest unit SET .. highest unit SET", the sets that give the extremes.
+std::string SafetySupervisor::spreadRange(const EstimateSpread& s, const std::string& unit) const {
   std::ostringstream text;
   text.precision(4);
-  text << " under every muscle set (" << s.lowest << " " << unit << " " << hypotheses_[s.lowest_index].name << " .. "
-       << s.highest << " " << unit << " " << hypotheses_[s.highest_index].name << ")";
+  text << s.lowest << " " << unit << " " << hypotheses_[s.lowest_index].name << " .. " << s.highest << " " << unit
+       << " " << hypotheses_[s.highest_index].name;
   return text.str();
 }
 
@@ -224,9 +238,8 @@ void SafetySupervisor::warn(double t, Joint j, PerJoint<bool>& warned, const std
   warned[j] = true;
   std::ostringstream detail;
   detail.precision(4);
-  detail << what << " possibly over its limit " << limit << " " << unit << ", not certainly (" << s.lowest << " "
-         << unit << " " << hypotheses_[s.lowest_index].name << " .. " << s.highest << " " << unit << " "
-         << hypotheses_[s.highest_index].name << ")";
+  detail << what << " possibly over its limit " << limit << " " << unit << ", not certainly (" << spreadRange(s, unit)
+         << ")";
   events.push_back({t, EventKind::Warning, name(j), detail.str()});
 }
 
@@ -246,7 +259,7 @@ std::array<double, 4> SafetySupervisor::boostedCommands(const std::array<double,
   for (int slot = 0; slot < 4; ++slot) {
     if (valve_failed_[slot]) continue;
     const ValveParameters& v = device_.actuators[jointOf(slot)].valve;
-    const double reachable = std::clamp(target_Pa[slot], v.min_pressure_Pa, std::min(v.max_pressure_Pa, in.supply_Pa));
+    const double reachable = deliverable_Pa(v, target_Pa[slot], in.supply_Pa);
     const double lead = settings_.stop_boost * (reachable - in.pressure_Pa[slot]);
     command[slot] = std::clamp(reachable + lead, v.min_pressure_Pa, v.max_pressure_Pa);
   }
@@ -438,10 +451,8 @@ SupervisorOutput SafetySupervisor::step(const SupervisorInput& in, std::vector<R
   // measured supply), and the pressures now.
   for (int slot = 0; slot < 4; ++slot) {
     const ValveParameters& v = device_.actuators[jointOf(slot)].valve;
-    told_history_[told_next_][slot] = std::clamp(told[slot], v.min_pressure_Pa, std::min(v.max_pressure_Pa, in.supply_Pa));
-    told_low_history_[told_next_][slot] =
-        std::clamp(told[slot], v.min_pressure_Pa,
-                   std::max(v.min_pressure_Pa, std::min(v.max_pressure_Pa, in.supply_Pa - settings_.valve_supply_margin_Pa)));
+    told_history_[told_next_][slot] = deliverable_Pa(v, told[slot], in.supply_Pa);
+    told_low_history_[told_next_][slot] = deliverable_Pa(v, told[slot], in.supply_Pa - settings_.valve_supply_margin_Pa);
   }
   told_next_ = (told_next_ + 1) % told_history_.size();
   told_count_ = std::min(told_count_ + 1, told_history_.size());
@@ -462,9 +473,8 @@ void SafetySupervisor::advanceValveModels(ValveModels& models, const std::array<
   const double spread = settings_.valve_response_spread;
   for (int slot = 0; slot < 4; ++slot) {
     const ValveParameters& v = device_.actuators[jointOf(slot)].valve;
-    const double cap = std::max(v.min_pressure_Pa, std::min(v.max_pressure_Pa, output_cap_Pa));
-    const double target = std::clamp(told[slot], v.min_pressure_Pa, cap);
-    const double late_target = std::clamp(told_earlier[slot], v.min_pressure_Pa, cap);
+    const double target = deliverable_Pa(v, told[slot], output_cap_Pa);
+    const double late_target = deliverable_Pa(v, told_earlier[slot], output_cap_Pa);
     models.nominal_Pa[slot] = target + (models.nominal_Pa[slot] - target) * std::exp(-Ts_ / v.time_constant_s);
     models.fast_Pa[slot] = target + (models.fast_Pa[slot] - target) * std::exp(-Ts_ * spread / v.time_constant_s);
     models.slow_Pa[slot] =

@@ -146,6 +146,7 @@ class SafetySupervisor {
             double limit, const std::string& unit, std::vector<RunEvent>& events);
   static double nearestToZero(const EstimateSpread& spread);
   std::string spreadText(const EstimateSpread& spread, const std::string& unit) const;
+  std::string spreadRange(const EstimateSpread& spread, const std::string& unit) const;
   std::array<double, 4> stopSetpoints(const SupervisorInput& in);
   bool valveStill(int slot, const SupervisorInput& in);
   double plannedAt(Joint j, long sample) const;  // the oldest kept before the ring, the first before the run
