@@ -1,5 +1,7 @@
 #include "engine/model/controller_config.h"
 
+#include <cstddef>
+
 namespace rehab {
 
 // The gains Table 1 does not give (BSMC c1 = c2, SMC k_s, input_gain_scale)
@@ -88,21 +90,56 @@ namespace rehab {
 //               c = 0.2163, scale 0.8169 (0.013 / 0.103 deg, 90 / 109 kPa/s)
 //   bench SMC   `... --controller smc ...`
 //               k_s = 231.3, scale 0.7859 (0.020 / 0.239 deg, 115 / 115 kPa/s)
+namespace {
+
+// The tuned pair of a sliding-mode law: its primary gain (BSMC c1 = c2, SMC
+// k_s) and input_gain_scale, by compensation and set-up: the figures above.
+struct TunedPair {
+  double primary;
+  double input_gain_scale;
+};
+struct TunedBySetup {
+  TunedPair bench;
+  TunedPair worn;
+};
+// Rows: none, predictor (the bench keeps its none pair), predictor_lead.
+constexpr TunedBySetup kBsmcTuned[] = {
+    {{0.1768, 0.7}, {0.07031, 0.6936}},
+    {{0.1768, 0.7}, {0.07229, 0.6873}},
+    {{0.2163, 0.8169}, {0.07354, 0.8049}},
+};
+constexpr TunedBySetup kSmcTuned[] = {
+    {{152.2, 0.6673}, {25.08, 0.5752}},
+    {{152.2, 0.6673}, {38.12, 0.6516}},
+    {{231.3, 0.7859}, {39.01, 0.7788}},
+};
+
+TunedPair tunedPair(const TunedBySetup (&table)[3], Setup setup, ValveCompensation compensation) {
+  const std::size_t row = compensation == ValveCompensation::PredictorLead ? 2
+                          : compensation == ValveCompensation::Predictor   ? 1
+                                                                            : 0;
+  return setup == Setup::Worn ? table[row].worn : table[row].bench;
+}
+
+}  // namespace
+
 ControllerGains defaultGains(ControllerKind kind, Setup setup, ValveCompensation compensation) {
   ControllerGains g;  // Table 1, BSMC: rho 0.025, alpha 0.1, beta 1, gamma 0.5
   const bool worn = setup == Setup::Worn;
-  const bool predicted = worn && compensation == ValveCompensation::Predictor;
-  const bool led = compensation == ValveCompensation::PredictorLead;
   switch (kind) {
-    case ControllerKind::Bsmc:
-      g.c1 = led ? (worn ? 0.07354 : 0.2163) : predicted ? 0.07229 : worn ? 0.07031 : 0.1768;
+    case ControllerKind::Bsmc: {
+      const TunedPair tuned = tunedPair(kBsmcTuned, setup, compensation);
+      g.c1 = tuned.primary;
       g.c2 = g.c1;
-      g.input_gain_scale = led ? (worn ? 0.8049 : 0.8169) : predicted ? 0.6873 : worn ? 0.6936 : 0.7;
+      g.input_gain_scale = tuned.input_gain_scale;
       break;
-    case ControllerKind::Smc:  // Table 1, SMC: rho 0.025, alpha 0.1
-      g.k_s = led ? (worn ? 39.01 : 231.3) : predicted ? 38.12 : worn ? 25.08 : 152.2;
-      g.input_gain_scale = led ? (worn ? 0.7788 : 0.7859) : predicted ? 0.6516 : worn ? 0.5752 : 0.6673;
+    }
+    case ControllerKind::Smc: {  // Table 1, SMC: rho 0.025, alpha 0.1
+      const TunedPair tuned = tunedPair(kSmcTuned, setup, compensation);
+      g.k_s = tuned.primary;
+      g.input_gain_scale = tuned.input_gain_scale;
       break;
+    }
     case ControllerKind::Pid:
       // Not in the paper: kp, ki, kd are the output of the same procedure
       // (`rehabsim tune`, engine/tuning/gain_tuner.h: primary kp, shape T_d =
