@@ -47,7 +47,8 @@ ControllerGains withChoice(ControllerGains g, ControllerKind kind, double primar
   return g;
 }
 
-// The shape numbers by name (TuneEvaluation, TuneResult).
+// The shape numbers by name (TuneEvaluation, TuneResult); shapeValues reads
+// them back in shapeGains' order.
 template <typename T>
 void nameShape(ControllerKind kind, const PerJoint<std::array<double, kMaxShape>>& shape, T& out) {
   for (Joint j : kJoints) {
@@ -187,6 +188,11 @@ std::vector<ShapeGain> shapeGains(ControllerKind kind) {
               {"1/T_i = ki / kp [1/s]", {0.5, 2.0, 8.0, 32.0, 128.0}}};
   }
   throw std::invalid_argument("tune: unknown controller kind");
+}
+
+std::vector<double> shapeValues(const TuneResult& r, Joint j) {
+  if (r.kind == ControllerKind::Pid) return {r.derivative_time_s[j], r.integral_rate_per_s[j]};
+  return {r.input_gain_scale[j]};
 }
 
 TuneResult tuneGains(const Scenario& scenario, const Reference& reference, const TuneSettings& settings) {

@@ -115,6 +115,10 @@ struct ShapeGain {
 // {T_d [s], 1/T_i [1/s]} for pid.
 std::vector<ShapeGain> shapeGains(ControllerKind kind);
 
+// A choice's shape numbers for joint j, in shapeGains(kind)'s order (the
+// inverse of how the tuner names them in TuneResult).
+std::vector<double> shapeValues(const TuneResult& result, Joint j);
+
 TuneResult tuneGains(const Scenario& scenario, const Reference& reference, const TuneSettings& settings = {});
 // The same over several conditions (at least one; the first gives the
 // controller kind and the gains the choice starts from; all of one kind).

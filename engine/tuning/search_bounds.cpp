@@ -8,12 +8,6 @@ namespace {
 
 constexpr double kEndFractionOfLogRange = 0.01;
 
-// The shape numbers of joint j's choice, in shapeGains(kind)'s order.
-std::vector<double> shapeValues(const TuneResult& r, Joint j) {
-  if (r.kind == ControllerKind::Pid) return {r.derivative_time_s[j], r.integral_rate_per_s[j]};
-  return {r.input_gain_scale[j]};
-}
-
 void checkEnds(Joint j, const std::string& gain, double value, double low, double high,
                std::vector<std::string>& lines) {
   if (!(value > 0.0) || !(low > 0.0) || !(high > low)) return;
