@@ -11,7 +11,8 @@ namespace rehab {
 //   lambda_hat = input_gain_scale x the nominal input gain / the joint's
 //                diagonal inertia (checkedLambdaHat),
 //   zeta_hat     the law's estimate of zeta (ZetaHat: tde, model, none),
-//   the valve compensation (ValveCompensator: none, predictor),
+//   the valve compensation (ValveCompensator: none, predictor; with
+//                predictor_lead also the drift lead L, valve_lead.h),
 // fed the same measured signals and told the same command. A law reads the
 // state and zeta_hat it acts on (view), asks for an acceleration a_des, and
 // gets u(k) = sat[(a_des - zeta_hat) / lambda_hat] (command_Pa), which both
@@ -22,7 +23,7 @@ class EstimatedPlant {
 
   // This sample's lambda_hat and zeta_hat from the measured signals, and the
   // state and zeta_hat the law acts on: the measured ones, or with the
-  // predictor both one dead time ahead.
+  // predictor both one dead time ahead (and zeta_hat + L with the lead).
   LawView view(const ControlInput& measured);
   // u(k) for the acceleration the law asks for at this sample's view; the
   // saturated command is recorded as u(k).

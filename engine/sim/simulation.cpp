@@ -262,20 +262,22 @@ class ClosedLoop {
     const MassMatrix M = massMatrix(design_leg_, both.knee.angle_rad);
     in.coupling.inertia_ratio = M.m12 / (j == Joint::Hip ? M.m11 : M.m22);
     in.coupling.other_previous_acceleration_rad_s2 = both[other(j)].previous_acceleration_rad_s2;
-    in.coupling.other_reference_acceleration_rad_s2 = reference_.at(other(j), t).acceleration_rad_s2;
+    PerJoint<ReferencePoint> reference_now_both;
+    reference_now_both[j] = in.reference_now;
+    reference_now_both[other(j)] = reference_.at(other(j), t);
+    in.coupling.other_reference_acceleration_rad_s2 = reference_now_both[other(j)].acceleration_rad_s2;
     if (compensation == ValveCompensation::PredictorLead) {
       const DesignDrift drift = [this, j](const PerJoint<ReferencePoint>& state) {
         PerJoint<AngleEstimate> at;
         for (Joint i : kJoints) at[i] = {state[i].angle_rad, state[i].velocity_rad_s, 0.0, false};
         return nominalDriftAcceleration(j, at);
       };
-      in.valve_lead_rad_s2 = valveLead_rad_s2(drift, referenceOfBoth(t), referenceOfBoth(t + kValveLead_s));
+      const double t_ahead = t + kValveLead_s;
+      const PerJoint<ReferencePoint> reference_ahead_both{reference_.at(Joint::Hip, t_ahead),
+                                                          reference_.at(Joint::Knee, t_ahead)};
+      in.valve_lead_rad_s2 = valveLead_rad_s2(drift, reference_now_both, reference_ahead_both);
     }
     return in;
-  }
-
-  PerJoint<ReferencePoint> referenceOfBoth(double t) const {
-    return {reference_.at(Joint::Hip, t), reference_.at(Joint::Knee, t)};
   }
 
   void record(Joint j, const PlantReading& state, const ControlInput& in, const AngleEstimate& measured, double u,
